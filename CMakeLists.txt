@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(cyclik VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Cyclic coordinate descent inverse kinematics for motion planning")
+
+option(CYCLIK_BUILD_TESTS "Build the tests" ON)
+option(CYCLIK_BUILD_DEMOS "Build the demos" ON)
+option(CYCLIK_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(CYCLIK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(CYCLIK_BUILD_SHARED "Build shared libraries" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(cyclikDependencies)
+include(cyclikWarnings)
+
+add_subdirectory(src)
+
+if(CYCLIK_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()
+if(CYCLIK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CYCLIK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Package: find_package(cyclik [COMPONENTS kinematics urdf]) from an install tree.
+include(CMakePackageConfigHelpers)
+set(CYCLIK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/cyclik)
+install(EXPORT cyclikTargets NAMESPACE cyclik:: DESTINATION ${CYCLIK_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/cyclikConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cyclikConfig.cmake INSTALL_DESTINATION ${CYCLIK_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cyclikConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cyclikConfig.cmake ${PROJECT_BINARY_DIR}/cyclikConfigVersion.cmake
+  DESTINATION ${CYCLIK_INSTALL_CMAKEDIR})
+install(DIRECTORY include/cyclik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,50 @@
+#pragma once
+
+#include "cyclik/kinematics/kinematic_data.hpp"
+#include "cyclik/kinematics/kinematic_model.hpp"
+#include "cyclik/kinematics/types.hpp"
+
+namespace cyclik {
+
+/// Actuator values theta = multiplier * q[VAR] + offset for every actuator, into data.theta.
+/// @throws std::invalid_argument if q.size() != model.nq().
+void computeActuatorValues(const KinematicModel& model, KinematicData& data,
+                           const Eigen::Ref<const VectorXd>& q);
+
+/// Forward kinematics of every actuator frame (data.X_BM) and of the tip (data.X_BE) at q.
+/// @throws std::invalid_argument if q.size() != model.nq().
+void forwardKinematics(const KinematicModel& model, KinematicData& data,
+                       const Eigen::Ref<const VectorXd>& q);
+
+/// X_BF: pose of frame `frame` (an index into model.frames()) in the base frame.
+/// @pre forwardKinematics() was called on data.
+Isometry3d framePlacement(const KinematicModel& model, const KinematicData& data, int frame);
+
+/// The geometric Jacobian J_BF (6 x n, rows [omega; v], expressed in the base frame, v the
+/// velocity of the origin of frame F) with respect to q in real units. The column of a coupled
+/// variable is the sum over its actuators, each times its multiplier. Joints past the frame's
+/// actuator contribute zero columns.
+/// @pre forwardKinematics() was called on data.
+/// @throws std::invalid_argument for a bad frame index or J of the wrong size.
+void computeFrameJacobian(const KinematicModel& model, const KinematicData& data, int frame,
+                          Eigen::Ref<Matrix6Xd> J);
+
+/// computeFrameJacobian() of the tip frame into data.J.
+void computeTipJacobian(const KinematicModel& model, KinematicData& data);
+
+/// The scaled Jacobian of the paper's Eq. 3 from a geometric one: the linear rows times kappa,
+/// column i times rho_i (the Jacobian with respect to the scaled variables q_i / rho_i).
+void scaleJacobian(const KinematicModel& model, double kappa, Eigen::Ref<Matrix6Xd> J);
+
+/// eaa(R): the equivalent angle axis (rotation vector) of R, |v| <= pi, accurate near 0 and
+/// near pi (computed through the unit quaternion).
+Vector3d rotationVector(const Matrix3d& R);
+
+/// The paper's Eq. 4: Delta x = [eaa(R_G R_E^T); kappa (p_G - p_E)].
+Vector6d poseError(const Isometry3d& X_BE, const Isometry3d& X_BG, double kappa = 1.0);
+
+/// True if q is inside the limits of every bounded variable, within `tolerance`.
+bool withinLimits(const KinematicModel& model, const Eigen::Ref<const VectorXd>& q,
+                  double tolerance = 0.0);
+
+}  // namespace cyclik

@@ -1,0 +1,111 @@
+#include "cyclik/kinematics/kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace cyclik {
+namespace {
+
+void checkSize(const KinematicModel& model, Eigen::Index size, const char* what) {
+  if (size != model.nq()) {
+    throw std::invalid_argument(std::string(what) + " has size " + std::to_string(size) +
+                                ", model '" + model.name() + "' has " + std::to_string(model.nq()) +
+                                " variables");
+  }
+}
+
+}  // namespace
+
+KinematicData::KinematicData(const KinematicModel& model)
+    : theta(VectorXd::Zero(model.numActuators())),
+      X_BM(static_cast<size_t>(model.numActuators()), Isometry3d::Identity()),
+      J(Matrix6Xd::Zero(6, model.nq())) {}
+
+void computeActuatorValues(const KinematicModel& model, KinematicData& data,
+                           const Eigen::Ref<const VectorXd>& q) {
+  checkSize(model, q.size(), "q");
+  const auto& actuators = model.actuators();
+  for (size_t j = 0; j < actuators.size(); ++j) {
+    const Actuator& a = actuators[j];
+    data.theta[static_cast<Eigen::Index>(j)] = a.multiplier * q[a.variable] + a.offset;
+  }
+}
+
+void forwardKinematics(const KinematicModel& model, KinematicData& data,
+                       const Eigen::Ref<const VectorXd>& q) {
+  computeActuatorValues(model, data, q);
+  const auto& actuators = model.actuators();
+  Isometry3d X_BP = Isometry3d::Identity();
+  for (size_t j = 0; j < actuators.size(); ++j) {
+    const Actuator& a = actuators[j];
+    X_BP = X_BP * (a.X_PJ * motionTransform(a.motion, data.theta[static_cast<Eigen::Index>(j)]));
+    data.X_BM[j] = X_BP;
+  }
+  data.X_BE = X_BP * model.X_ME();
+}
+
+Isometry3d framePlacement(const KinematicModel& model, const KinematicData& data, int frame) {
+  const Frame& f = model.frames().at(static_cast<size_t>(frame));
+  if (f.actuator < 0) return f.X_MF;
+  return data.X_BM[static_cast<size_t>(f.actuator)] * f.X_MF;
+}
+
+void computeFrameJacobian(const KinematicModel& model, const KinematicData& data, int frame,
+                          Eigen::Ref<Matrix6Xd> J) {
+  if (frame < 0 || frame >= static_cast<int>(model.frames().size())) {
+    throw std::invalid_argument("frame index " + std::to_string(frame) + " is out of range");
+  }
+  checkSize(model, J.cols(), "the Jacobian");
+  J.setZero();
+  const int last = model.frames()[static_cast<size_t>(frame)].actuator;
+  const Vector3d p_BF = framePlacement(model, data, frame).translation();
+  for (int j = 0; j <= last; ++j) {
+    const Actuator& a = model.actuators()[static_cast<size_t>(j)];
+    const Isometry3d& X_BM = data.X_BM[static_cast<size_t>(j)];
+    const Twist S = motionTwist(a.motion, data.theta[j]);
+    const Vector3d w = X_BM.linear() * S.head<3>();
+    const Vector3d v = X_BM.linear() * S.tail<3>() + w.cross(p_BF - X_BM.translation());
+    J.col(a.variable).head<3>() += a.multiplier * w;
+    J.col(a.variable).tail<3>() += a.multiplier * v;
+  }
+}
+
+void computeTipJacobian(const KinematicModel& model, KinematicData& data) {
+  computeFrameJacobian(model, data, model.tipFrameIndex(), data.J);
+}
+
+void scaleJacobian(const KinematicModel& model, double kappa, Eigen::Ref<Matrix6Xd> J) {
+  checkSize(model, J.cols(), "the Jacobian");
+  J.bottomRows<3>() *= kappa;
+  for (Eigen::Index i = 0; i < J.cols(); ++i) J.col(i) *= model.rho()[i];
+}
+
+Vector3d rotationVector(const Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-9) return (2.0 / q.w()) * q.vec();  // angle / n -> 2 / w as n -> 0
+  return (2.0 * std::atan2(n, q.w()) / n) * q.vec();
+}
+
+Vector6d poseError(const Isometry3d& X_BE, const Isometry3d& X_BG, double kappa) {
+  Vector6d dx;
+  dx.head<3>() = rotationVector(X_BG.linear() * X_BE.linear().transpose());
+  dx.tail<3>() = kappa * (X_BG.translation() - X_BE.translation());
+  return dx;
+}
+
+bool withinLimits(const KinematicModel& model, const Eigen::Ref<const VectorXd>& q,
+                  double tolerance) {
+  checkSize(model, q.size(), "q");
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (!std::isfinite(q[i])) return false;
+    if (q[i] < model.lowerLimits()[i] - tolerance || q[i] > model.upperLimits()[i] + tolerance) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace cyclik

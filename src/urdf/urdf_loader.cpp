@@ -1,0 +1,633 @@
+#include "cyclik/urdf/urdf_loader.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <locale>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "cyclik/kinematics/error.hpp"
+
+namespace cyclik {
+namespace {
+
+// ----------------------------------------------------------------------------------------------
+// Message helpers
+
+std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
+std::string jointElement(const std::string& name) { return "joint " + inQuotes(name); }
+std::string linkElement(const std::string& name) { return "link " + inQuotes(name); }
+std::string lineOf(const TiXmlNode& node) { return "line " + std::to_string(node.Row()); }
+
+/// "a, b, c" with at most `max_names` names ("a, b, ... (12 in all)").
+std::string joinNames(const std::vector<std::string>& names, size_t max_names = 12) {
+  std::string text;
+  for (size_t i = 0; i < names.size() && i < max_names; ++i) {
+    if (i > 0) text += ", ";
+    text += inQuotes(names[i]);
+  }
+  if (names.size() > max_names) text += ", ... (" + std::to_string(names.size()) + " in all)";
+  return text;
+}
+
+/// A number as a message shows it, independent of the global locale.
+std::string formatNumber(double x) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+
+const char* jointTypeName(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
+  }
+}
+
+const char* const kJointTypesHint =
+    "URDF joint types are revolute, continuous, prismatic, fixed, floating and planar";
+
+// ----------------------------------------------------------------------------------------------
+// urdfdom's console_bridge messages
+
+/// A console_bridge output handler that collects urdfdom's error messages while cyclik parses
+/// (they become the hint of a cyclik::Error instead of being printed) and forwards everything
+/// else to the handler that was active before. It is never destroyed, so console_bridge's
+/// "previous handler" pointer never dangles.
+class UrdfdomLog final : public console_bridge::OutputHandler {
+ public:
+  static UrdfdomLog& instance() {
+    static UrdfdomLog* const log = new UrdfdomLog();
+    return *log;
+  }
+
+  /// Called by console_bridge with its own lock held.
+  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
+           int line) override {
+    if (capturing_.load() && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      std::lock_guard<std::mutex> lock(text_mutex_);
+      if (!text_.empty()) text_ += "; ";
+      text_ += text;
+    } else if (console_bridge::OutputHandler* forward = forward_.load()) {
+      forward->log(text, level, filename, line);
+    }
+  }
+
+  /// urdf::parseURDF(xml), its error messages into `messages`. Serialized: console_bridge's
+  /// handler is process-wide.
+  urdf::ModelInterfaceSharedPtr parse(const std::string& xml, std::string& messages) {
+    std::lock_guard<std::mutex> lock(parse_mutex_);
+    console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
+    if (previous != this) forward_ = previous;
+    {
+      std::lock_guard<std::mutex> text_lock(text_mutex_);
+      text_.clear();
+    }
+    capturing_ = true;
+    console_bridge::useOutputHandler(this);
+    struct Restore {
+      UrdfdomLog& log;
+      console_bridge::OutputHandler* previous;
+      ~Restore() {
+        console_bridge::useOutputHandler(previous == &log ? log.forward_.load() : previous);
+        log.capturing_ = false;
+      }
+    };
+    urdf::ModelInterfaceSharedPtr model;
+    {
+      Restore restore{*this, previous};
+      model = urdf::parseURDF(xml);
+    }
+    std::lock_guard<std::mutex> text_lock(text_mutex_);
+    messages = text_;
+    return model;
+  }
+
+ private:
+  UrdfdomLog() = default;
+
+  std::mutex parse_mutex_;
+  std::mutex text_mutex_;
+  std::atomic<bool> capturing_{false};
+  std::atomic<console_bridge::OutputHandler*> forward_{nullptr};
+  std::string text_;
+};
+
+// ----------------------------------------------------------------------------------------------
+// Diagnosis of a URDF that urdfdom rejected, on the TinyXML document
+
+enum class TokenKind { kNumber, kNotANumber, kNonFinite };
+
+/// Classifies a token the way urdfdom reads numbers (a whole-token decimal number in the classic
+/// locale), telling non-finite values (nan, inf, overflow) apart from text that is no number.
+TokenKind classifyToken(const std::string& token) {
+  const char* first = token.data();
+  const char* const last = first + token.size();
+  if (first != last && *first == '+') {
+    ++first;  // from_chars does not take a '+', urdfdom's stream does
+    if (first != last && (*first == '-' || *first == '+')) return TokenKind::kNotANumber;
+  }
+  double value = 0.0;
+  const std::from_chars_result result = std::from_chars(first, last, value);
+  if (result.ptr != last) return TokenKind::kNotANumber;
+  if (result.ec == std::errc::result_out_of_range) {
+    // Overflow is rejected by urdfdom, underflow (to 0 or a denormal) is not.
+    std::istringstream in(token);
+    in.imbue(std::locale::classic());
+    in >> value;
+    return in.fail() ? TokenKind::kNonFinite : TokenKind::kNumber;
+  }
+  if (result.ec != std::errc()) return TokenKind::kNotANumber;
+  return std::isfinite(value) ? TokenKind::kNumber : TokenKind::kNonFinite;
+}
+
+/// Checks that attribute `attribute` of `element`, if present, holds `count` finite numbers.
+/// @throws Error naming `owner` (e.g. "joint 'j'"), the element and the attribute.
+void checkNumbers(const std::string& source, const std::string& owner, const TiXmlElement& element,
+                  const char* attribute, size_t count) {
+  const char* const text = element.Attribute(attribute);
+  if (text == nullptr) return;
+  const std::string where = owner + " <" + element.Value() + " " + attribute + "=\"" + text + "\">";
+  std::istringstream tokens{std::string(text)};
+  std::string token;
+  size_t found = 0;
+  while (tokens >> token) {
+    ++found;
+    switch (classifyToken(token)) {
+      case TokenKind::kNotANumber:
+        throw Error(source, where, inQuotes(token) + " is not a number (" + lineOf(element) + ")");
+      case TokenKind::kNonFinite:
+        throw Error(source, where,
+                    "non-finite number " + inQuotes(token) + " (" + lineOf(element) + ")",
+                    "URDF numbers must be finite; nan, inf and overflowing values are not allowed");
+      case TokenKind::kNumber:
+        break;
+    }
+  }
+  if (found != count) {
+    throw Error(source, where,
+                "has " + std::to_string(found) + (found == 1 ? " number, " : " numbers, ") +
+                    std::to_string(count) + " expected (" + lineOf(element) + ")");
+  }
+}
+
+/// urdfdom 3.0 accepts version "x.y" with x = 1 and y = 0 only (strtol on each part).
+bool isVersion10(const std::string& version) {
+  const size_t dot = version.find('.');
+  if (dot == std::string::npos || version.find('.', dot + 1) != std::string::npos) return false;
+  auto integer = [](const std::string& part, long& value) {
+    if (part.empty()) return false;
+    char* end = nullptr;
+    value = std::strtol(part.c_str(), &end, 10);
+    return end != part.c_str() && *end == '\0';
+  };
+  long major = -1;
+  long minor = -1;
+  return integer(version.substr(0, dot), major) && integer(version.substr(dot + 1), minor) &&
+         major == 1 && minor == 0;
+}
+
+bool isJointType(const std::string& type) {
+  static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic",
+                                               "fixed",    "floating",   "planar"};
+  return kTypes.count(type) > 0;
+}
+
+/// Finds why urdfdom rejected a well-formed XML document and throws it as an Error naming the
+/// element. Falls back to urdfdom's own messages when no check here explains the failure.
+[[noreturn]] void diagnoseRejectedUrdf(const TiXmlDocument& doc, const std::string& source,
+                                       const std::string& urdfdom_messages) {
+  const TiXmlElement* const robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) {
+    const TiXmlElement* const root = doc.RootElement();
+    throw Error(source, root != nullptr ? "<" + std::string(root->Value()) + ">" : "document",
+                "the document has no <robot> element",
+                "a URDF document's root element is <robot name=\"...\">");
+  }
+  if (robot->Attribute("name") == nullptr) {
+    throw Error(source, "<robot>",
+                "the <robot> element has no name attribute (" + lineOf(*robot) + ")");
+  }
+  if (const char* const version = robot->Attribute("version")) {
+    if (!isVersion10(version)) {
+      throw Error(source, "<robot version=\"" + std::string(version) + "\">",
+                  "URDF version " + inQuotes(version) + " is not supported",
+                  "urdfdom 3.0 reads version=\"1.0\" only; drop the attribute or set it to 1.0");
+    }
+  }
+
+  // Links.
+  std::map<std::string, int> link_rows;
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const char* const name = link->Attribute("name");
+    if (name == nullptr) {
+      throw Error(source, "<link> on " + lineOf(*link), "the link has no name attribute");
+    }
+    const auto inserted = link_rows.emplace(name, link->Row());
+    if (!inserted.second) {
+      throw Error(source, linkElement(name),
+                  "the link is defined twice, on lines " + std::to_string(inserted.first->second) +
+                      " and " + std::to_string(link->Row()));
+    }
+  }
+  if (link_rows.empty()) throw Error(source, "<robot>", "the robot has no <link> element");
+
+  // Joints, in the order urdfdom checks them.
+  struct JointXml {
+    std::string name, parent, child;
+  };
+  std::vector<JointXml> joints;
+  std::map<std::string, int> joint_rows;
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* const name = joint->Attribute("name");
+    if (name == nullptr) {
+      throw Error(source, "<joint> on " + lineOf(*joint), "the joint has no name attribute");
+    }
+    const std::string element = jointElement(name);
+    const char* const type_attribute = joint->Attribute("type");
+    if (type_attribute == nullptr) {
+      throw Error(source, element, "the joint has no type attribute (" + lineOf(*joint) + ")",
+                  kJointTypesHint);
+    }
+    const std::string type = type_attribute;
+    if (!isJointType(type)) {
+      throw Error(source, element,
+                  "unknown joint type " + inQuotes(type) + " (" + lineOf(*joint) + ")",
+                  kJointTypesHint);
+    }
+    if (const TiXmlElement* origin = joint->FirstChildElement("origin")) {
+      checkNumbers(source, element, *origin, "xyz", 3);
+      checkNumbers(source, element, *origin, "rpy", 3);
+    }
+    if (const TiXmlElement* axis = joint->FirstChildElement("axis")) {
+      checkNumbers(source, element, *axis, "xyz", 3);
+    }
+    const TiXmlElement* const limit = joint->FirstChildElement("limit");
+    if (limit == nullptr && (type == "revolute" || type == "prismatic")) {
+      throw Error(source, element,
+                  "the " + type + " joint has no <limit> element (" + lineOf(*joint) + ")",
+                  "urdfdom requires <limit effort=\"...\" velocity=\"...\"> on revolute and "
+                  "prismatic joints; lower and upper default to 0");
+    }
+    if (limit != nullptr) {
+      for (const char* attribute : {"lower", "upper", "effort", "velocity"}) {
+        checkNumbers(source, element, *limit, attribute, 1);
+      }
+      for (const char* attribute : {"effort", "velocity"}) {
+        if (limit->Attribute(attribute) == nullptr) {
+          throw Error(source, element + " <limit>",
+                      "the <limit> has no " + std::string(attribute) + " attribute (" +
+                          lineOf(*limit) + ")",
+                      "urdfdom requires effort and velocity in every <limit>");
+        }
+      }
+    }
+    if (const TiXmlElement* mimic = joint->FirstChildElement("mimic")) {
+      if (mimic->Attribute("joint") == nullptr) {
+        throw Error(source, element + " <mimic>",
+                    "the <mimic> names no joint (" + lineOf(*mimic) + ")",
+                    "write <mimic joint=\"leader\" multiplier=\"1\" offset=\"0\"/>");
+      }
+      checkNumbers(source, element, *mimic, "multiplier", 1);
+      checkNumbers(source, element, *mimic, "offset", 1);
+    }
+    JointXml xml{name, {}, {}};
+    for (const char* tag : {"parent", "child"}) {
+      const TiXmlElement* const link = joint->FirstChildElement(tag);
+      const char* const link_name = link != nullptr ? link->Attribute("link") : nullptr;
+      if (link_name == nullptr) {
+        throw Error(
+            source, element,
+            "the joint has no <" + std::string(tag) + " link=\"...\"> (" + lineOf(*joint) + ")");
+      }
+      (std::string(tag) == "parent" ? xml.parent : xml.child) = link_name;
+    }
+    const auto inserted = joint_rows.emplace(name, joint->Row());
+    if (!inserted.second) {
+      throw Error(source, element,
+                  "the joint is defined twice, on lines " + std::to_string(inserted.first->second) +
+                      " and " + std::to_string(joint->Row()));
+    }
+    joints.push_back(std::move(xml));
+  }
+
+  // The tree.
+  std::map<std::string, std::string> parent_joint;
+  for (const JointXml& joint : joints) {
+    for (const std::string* link : {&joint.parent, &joint.child}) {
+      if (link_rows.count(*link) == 0) {
+        throw Error(source, jointElement(joint.name),
+                    std::string(link == &joint.parent ? "parent" : "child") + " link " +
+                        inQuotes(*link) + " is not defined",
+                    "every link a joint names needs a <link name=\"" + *link + "\"/>");
+      }
+    }
+    const auto inserted = parent_joint.emplace(joint.child, joint.name);
+    if (!inserted.second) {
+      throw Error(source, linkElement(joint.child),
+                  "the link is the child of two joints, " + inQuotes(inserted.first->second) +
+                      " and " + inQuotes(joint.name),
+                  "a URDF is a tree: every link has at most one parent joint");
+    }
+  }
+  std::vector<std::string> roots;
+  for (const auto& link : link_rows) {
+    if (parent_joint.count(link.first) == 0) roots.push_back(link.first);
+  }
+  if (roots.empty()) {
+    throw Error(source, "<robot>", "the joints form a cycle: every link has a parent joint",
+                "a URDF is a tree with one root link");
+  }
+  if (roots.size() > 1) {
+    throw Error(source, "<robot>", "the URDF has several root links: " + joinNames(roots),
+                "a URDF is a tree with one root link; connect the others to it with joints");
+  }
+
+  throw Error(source, "<robot>", "urdfdom could not parse the URDF",
+              urdfdom_messages.empty() ? std::string() : "urdfdom says: " + urdfdom_messages);
+}
+
+// ----------------------------------------------------------------------------------------------
+// The chain
+
+void checkFinite(const std::string& source, const std::string& element, const char* what,
+                 std::initializer_list<double> values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) {
+      throw Error(source, element, std::string("non-finite number in ") + what,
+                  "URDF numbers must be finite");
+    }
+  }
+}
+
+/// X_PJ of a URDF joint: the joint frame in its parent link's frame.
+Isometry3d jointPlacement(const std::string& source, const urdf::Joint& joint) {
+  const urdf::Pose& pose = joint.parent_to_joint_origin_transform;
+  const std::string element = jointElement(joint.name);
+  checkFinite(source, element, "<origin xyz>", {pose.position.x, pose.position.y, pose.position.z});
+  checkFinite(source, element, "<origin rpy>",
+              {pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
+  // urdf::Rotation stores x, y, z, w; Eigen's constructor takes w first.
+  Eigen::Quaterniond rotation(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+  if (rotation.norm() < 1e-9) {
+    throw Error(source, element, "the <origin> rotation is not a rotation (zero quaternion)");
+  }
+  rotation.normalize();
+  Isometry3d X_PJ = Isometry3d::Identity();
+  X_PJ.linear() = rotation.toRotationMatrix();
+  X_PJ.translation() = Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X_PJ;
+}
+
+/// The joint's axis, normalised.
+Vector3d jointAxis(const std::string& source, const urdf::Joint& joint) {
+  const std::string element = jointElement(joint.name);
+  const Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  checkFinite(source, element, "<axis xyz>", {axis.x(), axis.y(), axis.z()});
+  const double norm = axis.norm();
+  if (!(norm > 1e-12)) {
+    throw Error(source, element, "the axis is zero (<axis xyz=\"0 0 0\">)",
+                "give the " + std::string(jointTypeName(joint.type)) +
+                    " joint a non-zero <axis xyz>; a missing <axis> means (1, 0, 0)");
+  }
+  return axis / norm;
+}
+
+urdf::LinkConstSharedPtr findLink(const urdf::ModelInterface& urdf, const std::string& source,
+                                  const std::string& name, const char* role) {
+  urdf::LinkConstSharedPtr link = urdf.getLink(name);
+  if (link) return link;
+  std::vector<std::string> names;
+  for (const auto& entry : urdf.links_) names.push_back(entry.first);
+  throw Error(
+      source, linkElement(name),
+      std::string("the ") + role + " link is not a link of robot " + inQuotes(urdf.getName()),
+      "its links are " + joinNames(names));
+}
+
+/// The leaf links at or below `base`, sorted by name.
+std::vector<std::string> leavesBelow(const urdf::Link& base) {
+  std::vector<std::string> leaves;
+  std::vector<const urdf::Link*> stack{&base};
+  while (!stack.empty()) {
+    const urdf::Link* const link = stack.back();
+    stack.pop_back();
+    if (link->child_links.empty()) leaves.push_back(link->name);
+    for (const urdf::LinkSharedPtr& child : link->child_links) stack.push_back(child.get());
+  }
+  std::sort(leaves.begin(), leaves.end());
+  return leaves;
+}
+
+KinematicModel buildChain(const urdf::ModelInterface& urdf, const UrdfChain& chain,
+                          const std::string& source) {
+  if (!(std::isfinite(chain.length) && chain.length >= 0.0)) {
+    throw Error(source, "UrdfChain::length",
+                "the robot length " + formatNumber(chain.length) + " is not positive and finite",
+                "give the length W in metres, or 0 to estimate it from the model");
+  }
+
+  // Base and tip.
+  const urdf::LinkConstSharedPtr base =
+      chain.base_link.empty() ? urdf.getRoot() : findLink(urdf, source, chain.base_link, "base");
+  if (!base) throw Error(source, "<robot>", "the URDF has no root link");
+  urdf::LinkConstSharedPtr tip;
+  if (chain.tip_link.empty()) {
+    const std::vector<std::string> leaves = leavesBelow(*base);
+    if (leaves.size() != 1 || leaves.front() == base->name) {
+      throw Error(source, linkElement(base->name),
+                  leaves.size() > 1
+                      ? "no tip link given and the base link has several leaf links below it: " +
+                            joinNames(leaves, 20)
+                      : std::string("no tip link given and the base link has no link below it"),
+                  "set UrdfChain::tip_link");
+    }
+    tip = urdf.getLink(leaves.front());
+  } else {
+    tip = findLink(urdf, source, chain.tip_link, "tip");
+  }
+
+  // Walk from the tip up to the base.
+  std::vector<urdf::JointConstSharedPtr> joints;
+  std::vector<std::string> path{tip->name};
+  for (urdf::LinkConstSharedPtr link = tip; link->name != base->name;) {
+    const urdf::JointConstSharedPtr joint = link->parent_joint;
+    if (!joint || joints.size() > urdf.links_.size()) {
+      std::string up;
+      for (const std::string& name : path) up += (up.empty() ? "" : " <- ") + name;
+      throw Error(source, linkElement(tip->name),
+                  "the tip link is not below the base link " + inQuotes(base->name),
+                  "going up from the tip reaches the root without the base: " + up);
+    }
+    joints.push_back(joint);
+    link = urdf.getLink(joint->parent_link_name);
+    if (!link) {
+      throw Error(source, jointElement(joint->name),
+                  "parent link " + inQuotes(joint->parent_link_name) + " is not defined");
+    }
+    path.push_back(link->name);
+  }
+  if (joints.empty()) {
+    throw Error(source, linkElement(tip->name), "the tip link is the base link",
+                "choose a tip link below the base link");
+  }
+  std::reverse(joints.begin(), joints.end());
+  const std::string chain_name = base->name + " -> " + tip->name;
+  std::set<std::string> chain_joints;
+  for (const urdf::JointConstSharedPtr& joint : joints) chain_joints.insert(joint->name);
+
+  KinematicModelBuilder builder(base->name, urdf.getName());
+  for (const urdf::JointConstSharedPtr& joint : joints) {
+    const std::string element = jointElement(joint->name);
+    const Isometry3d X_PJ = jointPlacement(source, *joint);
+    switch (joint->type) {
+      case urdf::Joint::FIXED:
+        builder.addFixed(joint->name, X_PJ, joint->child_link_name);
+        break;
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+      case urdf::Joint::PRISMATIC: {
+        const Vector3d axis = jointAxis(source, *joint);
+        const JointMotion motion = joint->type == urdf::Joint::PRISMATIC
+                                       ? JointMotion{PrismaticMotion{axis}}
+                                       : JointMotion{RevoluteMotion{axis}};
+        if (joint->mimic) {
+          const urdf::JointMimic& mimic = *joint->mimic;
+          checkFinite(source, element, "<mimic multiplier>", {mimic.multiplier});
+          checkFinite(source, element, "<mimic offset>", {mimic.offset});
+          if (chain_joints.count(mimic.joint_name) == 0) {
+            const std::string leader = "mimics joint " + inQuotes(mimic.joint_name);
+            if (!urdf.getJoint(mimic.joint_name)) {
+              throw Error(source, element, leader + ", which is not defined in the URDF",
+                          "check the name in <mimic joint=\"...\">");
+            }
+            throw Error(source, element, leader + ", which is not in the chain " + chain_name,
+                        "a mimic joint's leader must be on the chain; choose another base or "
+                        "tip link");
+          }
+          builder.addMimicJoint(joint->name, X_PJ, motion, mimic.joint_name, mimic.multiplier,
+                                mimic.offset, joint->child_link_name);
+          break;
+        }
+        JointLimits limits = JointLimits::unbounded();
+        if (joint->type != urdf::Joint::CONTINUOUS) {  // a continuous joint's <limit> is ignored
+          if (!joint->limits) {
+            throw Error(source, element,
+                        "the " + std::string(jointTypeName(joint->type)) + " joint has no <limit>");
+          }
+          checkFinite(source, element, "<limit lower>", {joint->limits->lower});
+          checkFinite(source, element, "<limit upper>", {joint->limits->upper});
+          if (joint->limits->lower > joint->limits->upper) {
+            throw Error(source, element,
+                        "<limit lower=\"" + formatNumber(joint->limits->lower) +
+                            "\"> is above upper=\"" + formatNumber(joint->limits->upper) + "\"",
+                        "lower must not exceed upper");
+          }
+          limits.lower = joint->limits->lower;
+          limits.upper = joint->limits->upper;
+        }
+        builder.addJoint(joint->name, X_PJ, motion, limits, joint->child_link_name);
+        break;
+      }
+      default:
+        throw Error(source, element,
+                    "a " + std::string(jointTypeName(joint->type)) +
+                        " joint cannot be on the chain " + chain_name,
+                    "chains have revolute, continuous, prismatic and fixed joints only; choose a "
+                    "base and tip link that leave it out");
+    }
+  }
+  if (chain.length > 0.0) builder.setLength(chain.length);
+  return builder.build();
+}
+
+}  // namespace
+
+KinematicModel loadUrdfModelFromString(const std::string& xml, const UrdfChain& chain,
+                                       const std::string& source_name) {
+  // TinyXML first: urdfdom reports XML syntax errors without a position.
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::string description = doc.ErrorDesc();
+    if (!description.empty() && description.back() == '.') description.pop_back();
+    if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
+      throw Error(source_name, "document", "the document is empty");
+    }
+    if (doc.ErrorRow() <= 0) throw Error(source_name, "document", "XML error: " + description);
+    throw Error(
+        source_name,
+        "line " + std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()),
+        "XML syntax error: " + description);
+  }
+
+  std::string urdfdom_messages;
+  const urdf::ModelInterfaceSharedPtr urdf = UrdfdomLog::instance().parse(xml, urdfdom_messages);
+  if (!urdf) diagnoseRejectedUrdf(doc, source_name, urdfdom_messages);
+  if (!urdfdom_messages.empty()) {
+    // urdfdom logs some errors and loads the model anyway (a <link> without a name, a collision
+    // geometry it cannot read): pass them on as a warning.
+    CONSOLE_BRIDGE_logWarn("%s: urdfdom reported errors but loaded the URDF: %s",
+                           source_name.c_str(), urdfdom_messages.c_str());
+  }
+
+  try {
+    return buildChain(*urdf, chain, source_name);
+  } catch (const Error& e) {
+    if (e.file().empty()) throw e.withFile(source_name);  // from the builder
+    throw;
+  }
+}
+
+KinematicModel loadUrdfModel(const std::string& path, const UrdfChain& chain) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(path, {}, "cannot open the file: it is a directory");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw Error(path, {},
+                "cannot open the file" +
+                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(path, {}, "cannot read the file");
+  return loadUrdfModelFromString(text.str(), chain, path);
+}
+
+}  // namespace cyclik

@@ -1,0 +1,46 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Models and data are found through compile definitions, never the working directory. The
+# shared robot models live beside the project checkout; tests that need them skip without them.
+get_filename_component(CYCLIK_SHARED_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots" ABSOLUTE)
+set(_cyclik_test_definitions
+  CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  CYCLIK_SHARED_ROBOTS_DIR="${CYCLIK_SHARED_ROBOTS_DIR}"
+  CYCLIK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+function(cyclik_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main
+                        cyclik_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${_cyclik_test_definitions})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cyclik_add_test(cyclik_kinematics_test
+  SOURCES kinematics/kinematics_test.cpp kinematics/ik_test.cpp
+  LIBRARIES cyclik::kinematics)
+cyclik_add_test(cyclik_no_allocation_test
+  SOURCES kinematics/no_allocation_test.cpp
+  LIBRARIES cyclik::kinematics)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/urdf/urdf_loader_test.cpp)
+  cyclik_add_test(cyclik_urdf_test
+    SOURCES urdf/urdf_loader_test.cpp urdf/urdf_ik_test.cpp
+    LIBRARIES cyclik::urdf)
+endif()
+
+# The installed package works for a consumer: install this build into a scratch prefix, then
+# configure, build and run tests/cmake_export against it with find_package(cyclik).
+add_test(NAME cyclik_cmake_export
+  COMMAND ${CMAKE_COMMAND}
+    -DCYCLIK_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export
+    -DMODEL=${PROJECT_SOURCE_DIR}/models/f200i.urdf
+    -DGENERATOR=${CMAKE_GENERATOR}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)
+set_tests_properties(cyclik_cmake_export PROPERTIES TIMEOUT 300)

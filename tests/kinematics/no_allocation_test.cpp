@@ -1,0 +1,113 @@
+// No heap allocation inside a solve once the Data, the workspace and the result exist. This
+// executable counts every call of the C allocator (malloc and friends, which operator new and
+// Eigen's aligned allocator both end in) by interposing glibc's functions, and checks that a
+// solve makes none, for every method.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstddef>
+
+#include "cyclik/kinematics/ik.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/kinematics/random.hpp"
+#include "support/test_models.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define CYCLIK_ALLOCATOR_IS_SANITIZED 1  // the sanitizer owns malloc; the count is not possible
+#else
+#define CYCLIK_ALLOCATOR_IS_SANITIZED 0
+
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) {
+  ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  ++g_allocations;
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  ++g_allocations;
+  return __libc_memalign(alignment, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  ++g_allocations;
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** p, std::size_t alignment, std::size_t size) {
+  ++g_allocations;
+  *p = __libc_memalign(alignment, size);
+  return *p ? 0 : ENOMEM;
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
+
+namespace cyclik {
+namespace {
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  if (CYCLIK_ALLOCATOR_IS_SANITIZED) GTEST_SKIP() << "a sanitizer replaces malloc in this build";
+  const long before = g_allocations.load();
+  VectorXd v = VectorXd::Zero(64);
+  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_EQ(v.sum(), 0.0);
+}
+
+TEST(NoAllocation, SolveAllocatesNothing) {
+  if (CYCLIK_ALLOCATOR_IS_SANITIZED) GTEST_SKIP() << "a sanitizer replaces malloc in this build";
+  for (const KinematicModel& model :
+       {test::industrialArm(), test::everyJointType(), test::figure2Chain()}) {
+    KinematicData data(model);
+    IkWorkspace workspace(model);
+    IkResult result;
+    result.q.resize(model.nq());
+    Rng rng(3);
+    VectorXd q_goal(model.nq()), q_start(model.nq());
+    for (IkMethod method : {IkMethod::kNccd, IkMethod::kFccd, IkMethod::kPccd,
+                            IkMethod::kJacobianTranspose, IkMethod::kPseudoInverse}) {
+      if (!supportsMethod(model, method)) continue;
+      for (CouplingUpdate coupling : {CouplingUpdate::kIndividual, CouplingUpdate::kGrouped}) {
+        for (SweepOrder order :
+             {SweepOrder::kTipToBase, SweepOrder::kBaseToTip, SweepOrder::kAlternate}) {
+          IkOptions options;
+          options.method = method;
+          options.coupling = coupling;
+          options.order = order;
+          options.line_search = coupling == CouplingUpdate::kGrouped;
+          for (int k = 0; k < 10; ++k) {
+            randomConfiguration(model, rng, q_goal);
+            randomConfiguration(model, rng, q_start);
+            forwardKinematics(model, data, q_goal);
+            const IkTarget target{data.X_BE, k % 2 == 1};
+            const long before = g_allocations.load();
+            solveIk(model, data, workspace, target, q_start, options, result);
+            forwardKinematics(model, data, result.q);
+            computeTipJacobian(model, data);
+            EXPECT_EQ(g_allocations.load() - before, 0)
+                << model.name() << " " << methodName(method);
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cyclik
