@@ -1,0 +1,3 @@
+# Numbered single-feature programs; CI runs each of them.
+add_executable(01_ik_cartesian_goal 01_ik_cartesian_goal.cpp)
+target_link_libraries(01_ik_cartesian_goal PRIVATE cyclik::urdf cyclik_warnings)

@@ -1,0 +1,37 @@
+# Shared by scripts/demo and scripts/test: install the Debian 12 packages cyclik needs (only the
+# missing ones), then configure and build into $CYCLIK_BUILD_DIR (default: build).
+set -euo pipefail
+
+CYCLIK_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+CYCLIK_BUILD_DIR=${CYCLIK_BUILD_DIR:-$CYCLIK_ROOT/build}
+CYCLIK_PACKAGES=(g++ cmake ninja-build pkg-config libeigen3-dev liburdfdom-dev libgtest-dev
+                 libgmock-dev libbenchmark-dev python3)
+
+cyclik_install_dependencies() {
+  local missing=()
+  for package in "${CYCLIK_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$package")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "cyclik: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# cyclik_build [TARGET...]: configure once (extra options in $CYCLIK_CMAKE_ARGS), then build.
+cyclik_build() {
+  if [ ! -f "$CYCLIK_BUILD_DIR/CMakeCache.txt" ]; then
+    # shellcheck disable=SC2086
+    cmake -S "$CYCLIK_ROOT" -B "$CYCLIK_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      ${CYCLIK_CMAKE_ARGS:-}
+  fi
+  if [ $# -gt 0 ]; then
+    cmake --build "$CYCLIK_BUILD_DIR" -j "$(nproc)" --target "$@"
+  else
+    cmake --build "$CYCLIK_BUILD_DIR" -j "$(nproc)"
+  fi
+}
