@@ -4,7 +4,7 @@ project(cyclik VERSION 0.1.0 LANGUAGES CXX
 
 option(CYCLIK_BUILD_TESTS "Build the tests" ON)
 option(CYCLIK_BUILD_DEMOS "Build the demos" ON)
-option(CYCLIK_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(CYCLIK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CYCLIK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(CYCLIK_BUILD_SHARED "Build shared libraries" ON)
 
@@ -18,6 +18,7 @@ include(cyclikDependencies)
 include(cyclikWarnings)
 
 add_subdirectory(src)
+add_subdirectory(bench)  # the paper's experiment always; the benchmarks with CYCLIK_BUILD_BENCHMARKS
 
 if(CYCLIK_BUILD_DEMOS)
   add_subdirectory(demos)
@@ -25,9 +26,6 @@ endif()
 if(CYCLIK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(CYCLIK_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
 endif()
 
 # Package: find_package(cyclik [COMPONENTS kinematics urdf]) from an install tree.

@@ -25,11 +25,9 @@ cyclik_add_test(cyclik_kinematics_test
 cyclik_add_test(cyclik_no_allocation_test
   SOURCES kinematics/no_allocation_test.cpp
   LIBRARIES cyclik::kinematics)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/urdf/urdf_loader_test.cpp)
-  cyclik_add_test(cyclik_urdf_test
-    SOURCES urdf/urdf_loader_test.cpp urdf/urdf_ik_test.cpp
-    LIBRARIES cyclik::urdf)
-endif()
+cyclik_add_test(cyclik_urdf_test
+  SOURCES urdf/urdf_loader_test.cpp urdf/urdf_ik_test.cpp
+  LIBRARIES cyclik::urdf)
 
 # The installed package works for a consumer: install this build into a scratch prefix, then
 # configure, build and run tests/cmake_export against it with find_package(cyclik).
@@ -44,3 +42,7 @@ add_test(NAME cyclik_cmake_export
     "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run_consumer.cmake)
 set_tests_properties(cyclik_cmake_export PROPERTIES TIMEOUT 300)
+
+cyclik_add_test(cyclik_paper_experiment_test
+  SOURCES paper/paper_experiment_test.cpp
+  LIBRARIES cyclik_paper_experiment cyclik::urdf)
