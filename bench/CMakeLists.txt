@@ -8,3 +8,28 @@ target_link_libraries(cyclik_paper_experiment PUBLIC Threads::Threads)
 add_executable(paper_experiment paper/paper_experiment.cpp)
 target_link_libraries(paper_experiment PRIVATE cyclik_paper_experiment cyclik::urdf cyclik_warnings)
 target_compile_definitions(paper_experiment PRIVATE CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Google Benchmark programs.
+if(CYCLIK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(kinematics_bench kinematics_bench.cpp)
+  target_link_libraries(kinematics_bench PRIVATE cyclik::urdf benchmark::benchmark cyclik_warnings)
+  target_compile_definitions(kinematics_bench PRIVATE CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()
+
+# The peer comparison against Orocos KDL (Debian's liborocos-kdl-dev, for this program only).
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  get_filename_component(_cyclik_shared_robots "${PROJECT_SOURCE_DIR}/../shared/robots" ABSOLUTE)
+  add_executable(ik_compare ik_compare.cpp)
+  target_include_directories(ik_compare SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(ik_compare PRIVATE cyclik::urdf ${orocos_kdl_LIBRARIES} cyclik_warnings)
+  target_compile_definitions(ik_compare PRIVATE CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    CYCLIK_SHARED_ROBOTS_DIR="${_cyclik_shared_robots}")
+else()
+  message(STATUS "cyclik: Orocos KDL not found, ik_compare is not built (apt install liborocos-kdl-dev)")
+endif()
+
+if(CYCLIK_BUILD_COLLISION AND CYCLIK_BUILD_BENCHMARKS)
+  add_subdirectory(collision)
+endif()

@@ -12,6 +12,7 @@ add_library(cyclik_kinematics ${_cyclik_lib_type}
   kinematics/kinematics.cpp
   kinematics/random.cpp
   kinematics/ik.cpp
+  kinematics/solver.cpp
 )
 target_compile_features(cyclik_kinematics PUBLIC cxx_std_17)
 target_include_directories(cyclik_kinematics PUBLIC
@@ -28,9 +29,15 @@ set_target_properties(cyclik_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME cyclik
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 add_library(cyclik::urdf ALIAS cyclik_urdf)
 
+# cyclik::collision: FCL on assimp-loaded meshes (its own CMakeLists.txt).
+if(CYCLIK_BUILD_COLLISION)
+  add_subdirectory(collision)
+endif()
+
 # cyclik::cyclik: everything that was built.
 add_library(cyclik_cyclik INTERFACE)
-target_link_libraries(cyclik_cyclik INTERFACE cyclik_kinematics cyclik_urdf)
+target_link_libraries(cyclik_cyclik INTERFACE cyclik_kinematics cyclik_urdf
+  $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik_collision>)
 set_target_properties(cyclik_cyclik PROPERTIES EXPORT_NAME cyclik)
 add_library(cyclik::cyclik ALIAS cyclik_cyclik)
 

@@ -20,7 +20,7 @@ function(cyclik_add_test name)
 endfunction()
 
 cyclik_add_test(cyclik_kinematics_test
-  SOURCES kinematics/kinematics_test.cpp kinematics/ik_test.cpp
+  SOURCES kinematics/kinematics_test.cpp kinematics/ik_test.cpp kinematics/solver_test.cpp
   LIBRARIES cyclik::kinematics)
 cyclik_add_test(cyclik_no_allocation_test
   SOURCES kinematics/no_allocation_test.cpp
@@ -46,3 +46,7 @@ set_tests_properties(cyclik_cmake_export PROPERTIES TIMEOUT 300)
 cyclik_add_test(cyclik_paper_experiment_test
   SOURCES paper/paper_experiment_test.cpp
   LIBRARIES cyclik_paper_experiment cyclik::urdf)
+
+if(CYCLIK_BUILD_COLLISION)
+  add_subdirectory(collision)
+endif()

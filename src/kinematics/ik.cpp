@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cyclik/kinematics/kinematics.hpp"
+#include "fast_transform.hpp"
 
 namespace cyclik {
 namespace {
@@ -41,10 +42,9 @@ double admissibleValue(const Variable& v, double value, bool wrap) {
 
 bool converged(const Isometry3d& X_BE, const IkTarget& target, const IkOptions& options,
                double& position_error, double& orientation_error) {
-  position_error = (target.X_BG.translation() - X_BE.translation()).norm();
-  orientation_error = target.position_only
-                          ? 0.0
-                          : rotationVector(target.X_BG.linear() * X_BE.linear().transpose()).norm();
+  const Vector6d e = targetError(X_BE, target);
+  orientation_error = e.head<3>().norm();
+  position_error = e.tail<3>().norm();
   return position_error <= options.position_tolerance &&
          orientation_error <= options.orientation_tolerance;
 }
@@ -59,15 +59,22 @@ struct IkInternals {
   const IkTarget& target;
   const IkOptions& options;
   double kappa;
+  bool weighted = !target.weights.isOnes();
 
   // ---- frames (Fig. 1's bookkeeping, with the recomputation of Sect. 5.1) ----
 
   /// Makes X_BM[0..last] consistent with data.theta.
   void ensureFrames(int last) {
+    Isometry3d f;
     for (int j = ws.valid_frames_; j <= last; ++j) {
       const Actuator& a = model.actuators()[static_cast<size_t>(j)];
-      const Isometry3d f = a.X_PJ * motionTransform(a.motion, data.theta[j]);
-      data.X_BM[static_cast<size_t>(j)] = j == 0 ? f : data.X_BM[static_cast<size_t>(j) - 1] * f;
+      Isometry3d& X_BM = data.X_BM[static_cast<size_t>(j)];
+      if (j == 0) {
+        internal::actuatorTransform(a, data.theta[j], X_BM);
+      } else {
+        internal::actuatorTransform(a, data.theta[j], f);
+        internal::compose(data.X_BM[static_cast<size_t>(j) - 1], f, X_BM);
+      }
       ++ws.transform_products;
     }
     ws.valid_frames_ = std::max(ws.valid_frames_, last + 1);
@@ -78,7 +85,7 @@ struct IkInternals {
     computeActuatorValues(model, data, ws.q_);
     ws.valid_frames_ = 0;
     ensureFrames(model.numActuators() - 1);
-    data.X_BE = data.X_BM.back() * model.X_ME();
+    internal::compose(data.X_BM.back(), model.X_ME(), data.X_BE);
     ++ws.transform_products;
   }
 
@@ -98,21 +105,32 @@ struct IkInternals {
   /// @pre the frames up to hi are valid.
   template <class Assign>
   void change(int lo, int hi, Assign assign) {
-    const Isometry3d X_old = data.X_BM[static_cast<size_t>(hi)];
+    Isometry3d X_ME;  // the tip in the old frame of actuator hi: unchanged by the update
+    internal::composeInverse(data.X_BM[static_cast<size_t>(hi)], data.X_BE, X_ME);
     assign();
     ws.valid_frames_ = std::min(ws.valid_frames_, lo);
     ensureFrames(hi);
-    data.X_BE = data.X_BM[static_cast<size_t>(hi)] * (X_old.inverse() * data.X_BE);
+    internal::compose(data.X_BM[static_cast<size_t>(hi)], X_ME, data.X_BE);
     ws.transform_products += 2;
   }
 
   // ---- errors and Jacobian columns ----
 
-  Vector6d error() const {
-    Vector6d dx = poseError(data.X_BE, target.X_BG, kappa);
-    if (target.position_only) dx.head<3>().setZero();
-    return dx;
+  /// A vector of the base frame ([angular; linear]) in the frame the errors are measured in:
+  /// the base frame, or, for targets with weights, the goal frame with the weights applied.
+  Vector6d measured(const Vector6d& v_B) const {
+    Vector6d v = v_B;
+    if (weighted) {
+      const Matrix3d& R_BG = target.X_BG.linear();
+      v.head<3>() = R_BG.transpose() * v_B.head<3>();
+      v.tail<3>() = R_BG.transpose() * v_B.tail<3>();
+      v = v.cwiseProduct(target.weights);
+    }
+    if (target.position_only) v.head<3>().setZero();
+    return v;
   }
+
+  Vector6d error() const { return measured(poseError(data.X_BE, target.X_BG, kappa)); }
 
   double cost() const { return 0.5 * error().squaredNorm(); }
 
@@ -130,8 +148,7 @@ struct IkInternals {
       col.head<3>() += a.multiplier * w;
       col.tail<3>() += (a.multiplier * kappa) * v;
     }
-    if (target.position_only) col.head<3>().setZero();
-    return col;
+    return measured(col);
   }
 
   int lastActuator(int i) const {
@@ -311,7 +328,7 @@ struct IkInternals {
     }
     if (!tip_to_base) {  // X_E <- X_{J,n}: resynchronise the tip with the frames
       ensureFrames(model.numActuators() - 1);
-      data.X_BE = data.X_BM.back() * model.X_ME();
+      internal::compose(data.X_BM.back(), model.X_ME(), data.X_BE);
       ++ws.transform_products;
     }
   }
@@ -442,6 +459,10 @@ const char* statusName(IkStatus status) {
       return "success";
     case IkStatus::kIterationLimit:
       return "iteration limit";
+    case IkStatus::kTimeLimit:
+      return "time limit";
+    case IkStatus::kAttemptLimit:
+      return "attempt limit";
   }
   return "?";
 }
@@ -536,8 +557,17 @@ void validate(const KinematicModel& model, const IkTarget& target,
     throw std::invalid_argument("IK needs kappa > 0 or sigma > 0");
   }
   if (options.max_iterations < 0) throw std::invalid_argument("max_iterations is negative");
+  if (!target.weights.allFinite() || (target.weights.array() < 0.0).any()) {
+    throw std::invalid_argument("target weights must be finite and not negative");
+  }
   std::string why;
   if (!supportsMethod(model, options.method, &why)) throw std::invalid_argument(why);
+  if ((options.method == IkMethod::kFccd || options.method == IkMethod::kPccd) &&
+      !target.weights.isOnes()) {
+    throw std::invalid_argument(std::string(methodName(options.method)) +
+                                " takes only full-pose or position-only targets (all weights 1); "
+                                "use N-CCD, JT or JP for free or weighted axes");
+  }
 }
 
 }  // namespace
@@ -557,6 +587,20 @@ IkResult solveIk(const KinematicModel& model, KinematicData& data, IkWorkspace& 
   result.q.resize(model.nq());
   solveIk(model, data, workspace, target, q_start, options, result);
   return result;
+}
+
+Vector6d targetError(const Isometry3d& X_BE, const IkTarget& target) {
+  Vector6d e = poseError(X_BE, target.X_BG, 1.0);
+  if (!target.weights.isOnes()) {
+    const Matrix3d& R_BG = target.X_BG.linear();
+    e.head<3>() = (R_BG.transpose() * e.head<3>()).eval();
+    e.tail<3>() = (R_BG.transpose() * e.tail<3>()).eval();
+  }
+  const Vector6d w = target.effectiveWeights();
+  for (int k = 0; k < 6; ++k) {
+    if (w[k] == 0.0) e[k] = 0.0;
+  }
+  return e;
 }
 
 double frobeniusCost(const Isometry3d& X_BE, const IkTarget& target, double kappa) {

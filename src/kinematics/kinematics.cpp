@@ -1,5 +1,7 @@
 #include "cyclik/kinematics/kinematics.hpp"
 
+#include "fast_transform.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,13 +38,14 @@ void forwardKinematics(const KinematicModel& model, KinematicData& data,
                        const Eigen::Ref<const VectorXd>& q) {
   computeActuatorValues(model, data, q);
   const auto& actuators = model.actuators();
-  Isometry3d X_BP = Isometry3d::Identity();
+  Isometry3d f;
   for (size_t j = 0; j < actuators.size(); ++j) {
-    const Actuator& a = actuators[j];
-    X_BP = X_BP * (a.X_PJ * motionTransform(a.motion, data.theta[static_cast<Eigen::Index>(j)]));
-    data.X_BM[j] = X_BP;
+    const Isometry3d* X_BP = j == 0 ? nullptr : &data.X_BM[j - 1];
+    internal::actuatorTransform(actuators[j], data.theta[static_cast<Eigen::Index>(j)],
+                                X_BP ? f : data.X_BM[j]);
+    if (X_BP) internal::compose(*X_BP, f, data.X_BM[j]);
   }
-  data.X_BE = X_BP * model.X_ME();
+  internal::compose(data.X_BM.back(), model.X_ME(), data.X_BE);
 }
 
 Isometry3d framePlacement(const KinematicModel& model, const KinematicData& data, int frame) {
@@ -82,6 +85,16 @@ void scaleJacobian(const KinematicModel& model, double kappa, Eigen::Ref<Matrix6
 }
 
 Vector3d rotationVector(const Matrix3d& R) {
+  // Away from pi, from the skew-symmetric part: v = sin(angle) axis; near pi, where that part
+  // vanishes, through the unit quaternion (Eigen's conversion is robust there).
+  const double c = 0.5 * (R.trace() - 1.0);
+  if (c > -0.9) {
+    const Vector3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)),
+                     0.5 * (R(1, 0) - R(0, 1)));
+    const double s = v.norm();
+    if (s < 1e-9) return v;  // angle / sin(angle) -> 1
+    return (std::atan2(s, c) / s) * v;
+  }
   Eigen::Quaterniond q(R);
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   const double n = q.vec().norm();

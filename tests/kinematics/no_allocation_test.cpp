@@ -12,6 +12,7 @@
 #include "cyclik/kinematics/ik.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/kinematics/random.hpp"
+#include "cyclik/kinematics/solver.hpp"
 #include "support/test_models.hpp"
 
 namespace {
@@ -104,6 +105,36 @@ TEST(NoAllocation, SolveAllocatesNothing) {
                 << model.name() << " " << methodName(method);
           }
         }
+      }
+    }
+  }
+}
+
+TEST(NoAllocation, ProductionSolveAllocatesNothing) {
+  if (CYCLIK_ALLOCATOR_IS_SANITIZED) GTEST_SKIP() << "a sanitizer replaces malloc in this build";
+  for (const KinematicModel& model :
+       {test::industrialArm(), test::everyJointType(), test::figure2Chain()}) {
+    KinematicData data(model);
+    SolverWorkspace workspace(model);
+    IkResult result;
+    result.q.resize(model.nq());
+    Rng rng(4);
+    VectorXd q_goal(model.nq()), seed(model.nq());
+    for (SolvePreference preference : {SolvePreference::kFirst, SolvePreference::kNearestToSeed}) {
+      SolveOptions options;
+      options.timeout = 60.0;
+      options.max_attempts = 8;
+      options.preference = preference;
+      for (int k = 0; k < 10; ++k) {
+        randomConfiguration(model, rng, q_goal);
+        randomConfiguration(model, rng, seed);
+        forwardKinematics(model, data, q_goal);
+        IkTarget target =
+            k % 3 == 2 ? IkTarget::poseWithFreeAxis(data.X_BE, 2) : IkTarget::pose(data.X_BE);
+        target.position_only = k % 3 == 1;
+        const long before = g_allocations.load();
+        solve(model, data, workspace, target, seed, options, result);
+        EXPECT_EQ(g_allocations.load() - before, 0) << model.name();
       }
     }
   }

@@ -49,14 +49,35 @@ const char* methodName(IkMethod method);
 struct IkTarget {
   Isometry3d X_BG = Isometry3d::Identity();  ///< goal pose of the tip
   bool position_only = false;                ///< ignore the orientation of X_BG
+  /// Weights of the error components in the goal frame G, [rx ry rz x y z]: 1 counts fully,
+  /// 0 leaves that axis free (it is neither minimized nor checked), values between weigh
+  /// position against orientation. Example: free rotation about the tool's z axis, weights[2] = 0.
+  /// The analytic CCDs (F-CCD, P-CCD) take only all-one weights.
+  Vector6d weights = Vector6d::Ones();
 
-  static IkTarget pose(const Isometry3d& X_BG) { return {X_BG, false}; }
+  static IkTarget pose(const Isometry3d& X_BG) { return {X_BG, false, Vector6d::Ones()}; }
   static IkTarget position(const Vector3d& p_BG) {
     Isometry3d X = Isometry3d::Identity();
     X.translation() = p_BG;
-    return {X, true};
+    return {X, true, Vector6d::Ones()};
+  }
+  /// The pose with rotation about the goal frame's `axis` (0 = x, 1 = y, 2 = z) left free.
+  static IkTarget poseWithFreeAxis(const Isometry3d& X_BG, int axis) {
+    IkTarget t = pose(X_BG);
+    t.weights[axis] = 0.0;
+    return t;
+  }
+  /// The weights with the rotation rows zeroed for position-only targets.
+  Vector6d effectiveWeights() const {
+    Vector6d w = weights;
+    if (position_only) w.head<3>().setZero();
+    return w;
   }
 };
+
+/// The error of X_BE against the target in the goal frame G, [rotation; position], with the
+/// components the target leaves free (weight 0) set to zero; rad and m, unweighted otherwise.
+Vector6d targetError(const Isometry3d& X_BE, const IkTarget& target);
 
 /// Options of one IK attempt. The defaults are the paper's experiment (Sect. 6): 100 iterations,
 /// 0.05 m and 5 degrees, sigma = 0.15.
@@ -83,6 +104,8 @@ struct IkOptions {
 enum class IkStatus {
   kSuccess,         ///< the goal is reached within the tolerances
   kIterationLimit,  ///< max_iterations done without reaching the goal
+  kTimeLimit,       ///< the time budget ran out first (solve())
+  kAttemptLimit,    ///< every allowed attempt was made (solve())
 };
 
 const char* statusName(IkStatus status);
@@ -96,6 +119,7 @@ struct IkResult {
   double orientation_error = 0.0;  ///< angle of R_G R_E^T (rad); 0 for position-only targets
   int iterations = 0;
   int attempts = 1;
+  double seconds = 0.0;  ///< wall time of the solve (solve() only)
 
   bool success() const { return status == IkStatus::kSuccess; }
 };

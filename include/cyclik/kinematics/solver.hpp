@@ -1,0 +1,97 @@
+#pragma once
+
+/// The IK solve planning pipelines call: a CCD phase (N-CCD by default, any of the paper's five
+/// methods) brings the tip near the goal, a damped least-squares (Levenberg-Marquardt) phase that
+/// keeps to the limits converges to tight tolerances, and random restarts continue inside a time
+/// budget and an attempt cap. The paper (Sect. 1, 6) cites CCD followed by a fast local method as
+/// faster than either alone.
+
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "cyclik/kinematics/ik.hpp"
+#include "cyclik/kinematics/kinematic_data.hpp"
+#include "cyclik/kinematics/kinematic_model.hpp"
+#include "cyclik/kinematics/random.hpp"
+
+namespace cyclik {
+
+/// Which solution solve() returns.
+enum class SolvePreference {
+  kFirst,          ///< the first that reaches the goal (fastest)
+  kNearestToSeed,  ///< the nearest to the seed found within the budget (continuity on a path)
+};
+
+/// Options of solve(); the defaults suit planning (TRAC-IK's: 1e-5, 5 ms).
+struct SolveOptions {
+  /// Tolerance per axis of the goal frame G, [rx ry rz x y z] (rad, m): the solve succeeds when
+  /// every component of the error in G that the target does not leave free is within it.
+  Vector6d tolerance = Vector6d::Constant(1e-5);
+  double timeout = 0.005;  ///< s; the budget of one solve
+  int max_attempts = 0;    ///< cap on attempts (starts); 0: the time budget alone
+  std::uint64_t seed = 0;  ///< seed of the random restarts: the same seed, the same attempts
+  SolvePreference preference = SolvePreference::kFirst;
+
+  /// CCD phase: the method, its sigma, and at most this many sweeps; it hands over to the local
+  /// phase once within `handover` ([orientation (rad), position (m)]).
+  IkMethod ccd_method = IkMethod::kNccd;
+  double sigma = 0.15;
+  int ccd_sweeps = 12;
+  Eigen::Vector2d handover = Eigen::Vector2d(0.2, 0.02);
+  /// Local phase: at most this many damped least-squares iterations per attempt.
+  int local_iterations = 25;
+
+  /// solveMany(): solutions closer than this (max-norm in joint space, continuous joints
+  /// modulo 2 pi) count as the same.
+  double min_solution_distance = 1e-3;
+};
+
+/// Per-thread scratch of solve(), sized once for a model: after it exists, a solve allocates
+/// nothing.
+class SolverWorkspace {
+ public:
+  explicit SolverWorkspace(const KinematicModel& model);
+
+ private:
+  friend struct SolverInternals;
+  IkWorkspace ik_;
+  IkResult ccd_;
+  VectorXd q_, q_trial_, dq_, best_q_, start_;
+  Matrix6Xd J_;
+  Rng rng_;
+};
+
+/// Solves for the tip to reach `target` from `seed` (the first attempt's start; later attempts
+/// start at random configurations drawn from options.seed), never leaving the limits, with
+/// continuous joints normalized to [-pi, pi). Without success it returns the configuration of
+/// least error it found, with status kTimeLimit or kAttemptLimit. Deterministic for a given
+/// options.seed when the attempt cap, not the clock, ends the solve.
+/// @throws std::invalid_argument for a seed of the wrong size or not finite, non-positive
+/// tolerances or budget, or a CCD method that does not apply to the model.
+void solve(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+           const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+           const SolveOptions& options, IkResult& result);
+
+IkResult solve(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+               const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+               const SolveOptions& options = {});
+
+/// Up to `max_solutions` distinct solutions found within the budget, in the order found (the
+/// first from the seed's attempt if that succeeds). Returns how many; `solutions` is resized.
+int solveMany(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+              const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+              const SolveOptions& options, int max_solutions, std::vector<VectorXd>& solutions);
+
+/// The goal-frame error of X_BE against the target, [rotation; position] (free axes zero), as
+/// solve() judges it.
+Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target);
+
+/// True if every constrained component of goalFrameError() is within `tolerance`.
+bool withinTolerance(const Isometry3d& X_BE, const IkTarget& target, const Vector6d& tolerance);
+
+/// Joint-space distance (max-norm; continuous joints modulo 2 pi).
+double configurationDistance(const KinematicModel& model, const Eigen::Ref<const VectorXd>& a,
+                             const Eigen::Ref<const VectorXd>& b);
+
+}  // namespace cyclik

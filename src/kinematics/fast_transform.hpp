@@ -1,0 +1,81 @@
+#pragma once
+
+// Rigid-transform arithmetic for the hot paths (FK, CCD sweeps). Eigen's Isometry3d products
+// work on 3 x 3 blocks of a 4 x 4 matrix, which GCC leaves as out-of-line calls; these helpers
+// copy into fixed-size 3 x 3 and 3 x 1 objects, whose products Eigen unrolls.
+
+#include <cmath>
+#include <variant>
+
+#include "cyclik/kinematics/joint.hpp"
+#include "cyclik/kinematics/kinematic_model.hpp"
+#include "cyclik/kinematics/types.hpp"
+
+namespace cyclik::internal {
+
+#if defined(__GNUC__)
+#define CYCLIK_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define CYCLIK_ALWAYS_INLINE inline
+#endif
+
+/// C = A B.
+CYCLIK_ALWAYS_INLINE void compose(const Isometry3d& A, const Isometry3d& B, Isometry3d& C) {
+  const Matrix3d R_A = A.linear();
+  const Matrix3d R_B = B.linear();
+  const Vector3d p_A = A.translation();
+  const Vector3d p_B = B.translation();
+  Matrix3d R;
+  R.noalias() = R_A * R_B;
+  Vector3d p;
+  p.noalias() = R_A * p_B;
+  C.linear() = R;
+  C.translation() = p + p_A;
+}
+
+/// A^-1 B.
+CYCLIK_ALWAYS_INLINE void composeInverse(const Isometry3d& A, const Isometry3d& B, Isometry3d& C) {
+  const Matrix3d R_At = A.linear().transpose();
+  const Matrix3d R_B = B.linear();
+  const Vector3d d = B.translation() - A.translation();
+  Matrix3d R;
+  R.noalias() = R_At * R_B;
+  Vector3d p;
+  p.noalias() = R_At * d;
+  C.linear() = R;
+  C.translation() = p;
+}
+
+/// The rotation by theta about a unit axis (Rodrigues).
+CYCLIK_ALWAYS_INLINE Matrix3d axisRotation(const Vector3d& a, double theta) {
+  const double s = std::sin(theta);
+  const double c = std::cos(theta);
+  const double t = 1.0 - c;
+  Matrix3d R;
+  R << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
+      t * a.x() * a.y() + s * a.z(), t * a.y() * a.y() + c, t * a.y() * a.z() - s * a.x(),
+      t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), t * a.z() * a.z() + c;
+  return R;
+}
+
+/// f_j(theta) = X_PJ M(theta): the moving frame of an actuator in its parent's moving frame.
+CYCLIK_ALWAYS_INLINE void actuatorTransform(const Actuator& a, double theta, Isometry3d& f) {
+  if (const auto* r = std::get_if<RevoluteMotion>(&a.motion)) {
+    const Matrix3d R_PJ = a.X_PJ.linear();
+    const Matrix3d R_M = axisRotation(r->axis, theta);
+    Matrix3d R;
+    R.noalias() = R_PJ * R_M;
+    f.linear() = R;
+    f.translation() = a.X_PJ.translation();
+  } else if (const auto* p = std::get_if<PrismaticMotion>(&a.motion)) {
+    f.linear() = a.X_PJ.linear();
+    const Matrix3d R_PJ = a.X_PJ.linear();
+    Vector3d d;
+    d.noalias() = R_PJ * p->axis;
+    f.translation() = a.X_PJ.translation() + theta * d;
+  } else {
+    compose(a.X_PJ, motionTransform(a.motion, theta), f);
+  }
+}
+
+}  // namespace cyclik::internal

@@ -1,0 +1,297 @@
+#include "cyclik/kinematics/solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "cyclik/kinematics/kinematics.hpp"
+
+namespace cyclik {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+using Clock = std::chrono::steady_clock;
+
+/// q_i moved into its limits; continuous variables normalized to [-pi, pi).
+double limitValue(const Variable& v, double value) {
+  if (!v.bounded()) return value - 2.0 * kPi * std::floor((value + kPi) / (2.0 * kPi));
+  return std::clamp(value, v.limits.lower, v.limits.upper);
+}
+
+/// max_k |e_k| / tolerance_k over the constrained components: <= 1 means within tolerance.
+double toleranceRatio(const Vector6d& e, const Vector6d& tolerance) {
+  double ratio = 0.0;
+  for (int k = 0; k < 6; ++k) ratio = std::max(ratio, std::abs(e[k]) / tolerance[k]);
+  return ratio;
+}
+
+}  // namespace
+
+Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
+  const Matrix3d& R_BG = target.X_BG.linear();
+  const Vector6d e_B = poseError(X_BE, target.X_BG, 1.0);
+  Vector6d e;
+  e.head<3>() = R_BG.transpose() * e_B.head<3>();
+  e.tail<3>() = R_BG.transpose() * e_B.tail<3>();
+  const Vector6d w = target.effectiveWeights();
+  for (int k = 0; k < 6; ++k) {
+    if (w[k] == 0.0) e[k] = 0.0;
+  }
+  return e;
+}
+
+bool withinTolerance(const Isometry3d& X_BE, const IkTarget& target, const Vector6d& tolerance) {
+  return toleranceRatio(goalFrameError(X_BE, target), tolerance) <= 1.0;
+}
+
+double configurationDistance(const KinematicModel& model, const Eigen::Ref<const VectorXd>& a,
+                             const Eigen::Ref<const VectorXd>& b) {
+  double distance = 0.0;
+  for (int i = 0; i < model.nq(); ++i) {
+    double d = std::abs(a[i] - b[i]);
+    if (!model.variable(i).bounded()) {
+      d = std::fmod(d, 2.0 * kPi);
+      d = std::min(d, 2.0 * kPi - d);
+    }
+    distance = std::max(distance, d);
+  }
+  return distance;
+}
+
+SolverWorkspace::SolverWorkspace(const KinematicModel& model)
+    : ik_(model),
+      q_(VectorXd::Zero(model.nq())),
+      q_trial_(VectorXd::Zero(model.nq())),
+      dq_(VectorXd::Zero(model.nq())),
+      best_q_(VectorXd::Zero(model.nq())),
+      start_(VectorXd::Zero(model.nq())),
+      J_(Matrix6Xd::Zero(6, model.nq())) {
+  ccd_.q = VectorXd::Zero(model.nq());
+}
+
+/// The attempts of solve() and solveMany().
+struct SolverInternals {
+  const KinematicModel& model;
+  KinematicData& data;
+  SolverWorkspace& ws;
+  const IkTarget& target;
+  const SolveOptions& options;
+  Vector6d weights = target.effectiveWeights();
+
+  /// The weighted goal-frame residual at data.X_BE, and the unweighted error `e`.
+  Vector6d residual(Vector6d& e) const {
+    e = goalFrameError(data.X_BE, target);
+    return e.cwiseProduct(weights);
+  }
+
+  /// Damped least squares from ws.q_ (Levenberg-Marquardt on the 6 x 6 system
+  /// (J J^T + lambda I) y = r, dq = J^T y, so that the cost per iteration is linear in n),
+  /// each step clamped into the limits. Leaves data at ws.q_; true if within tolerance.
+  bool localPhase(int& iterations) {
+    forwardKinematics(model, data, ws.q_);
+    Vector6d e;
+    Vector6d r = residual(e);
+    double cost = r.squaredNorm();
+    double lambda = 1e-4;
+    const Matrix3d& R_BG = target.X_BG.linear();
+    for (int it = 0; it < options.local_iterations; ++it) {
+      if (toleranceRatio(e, options.tolerance) <= 1.0) return true;
+      ++iterations;
+      computeTipJacobian(model, data);
+      ws.J_.topRows<3>().noalias() = R_BG.transpose() * data.J.topRows<3>();
+      ws.J_.bottomRows<3>().noalias() = R_BG.transpose() * data.J.bottomRows<3>();
+      for (int k = 0; k < 6; ++k) ws.J_.row(k) *= weights[k];
+      // Joints that the step would push through a limit are held there and the step is
+      // solved again without them (an active set), so a limit does not stall the descent.
+      for (int pass = 0; pass < 3; ++pass) {
+        Matrix6d A = ws.J_ * ws.J_.transpose();
+        A.diagonal().array() += lambda;
+        const Vector6d y = A.ldlt().solve(r);
+        ws.dq_.noalias() = ws.J_.transpose() * y;
+        bool blocked = false;
+        for (int i = 0; i < model.nq(); ++i) {
+          const Variable& v = model.variable(i);
+          const double next = ws.q_[i] + ws.dq_[i];
+          if (v.bounded() && (next > v.limits.upper || next < v.limits.lower) &&
+              ws.J_.col(i).squaredNorm() > 0.0) {
+            ws.J_.col(i).setZero();
+            blocked = true;
+          }
+        }
+        if (!blocked) break;
+      }
+      for (int i = 0; i < model.nq(); ++i) {
+        ws.q_trial_[i] = limitValue(model.variable(i), ws.q_[i] + ws.dq_[i]);
+      }
+      forwardKinematics(model, data, ws.q_trial_);
+      Vector6d e_trial;
+      const Vector6d r_trial = residual(e_trial);
+      const double cost_trial = r_trial.squaredNorm();
+      if (cost_trial < cost) {
+        const bool stalled = cost_trial > 0.999 * cost && it > 3;
+        ws.q_.swap(ws.q_trial_);
+        r = r_trial;
+        e = e_trial;
+        cost = cost_trial;
+        lambda = std::max(0.1 * lambda, 1e-12);
+        if (stalled && toleranceRatio(e, options.tolerance) > 1.0) return false;  // local minimum
+      } else {
+        lambda *= 10.0;
+        forwardKinematics(model, data, ws.q_);
+        if (lambda > 1e4) return false;  // no descent: a local minimum or a limit
+      }
+    }
+    return toleranceRatio(e, options.tolerance) <= 1.0;
+  }
+
+  /// One attempt from ws.start_: the CCD phase, then the local phase. Leaves the attempt's
+  /// configuration in ws.q_ and data at it.
+  bool attempt(int& iterations) {
+    IkOptions ccd;
+    ccd.method = options.ccd_method;
+    ccd.sigma = options.sigma;
+    ccd.max_iterations = options.ccd_sweeps;
+    ccd.orientation_tolerance = options.handover[0];
+    ccd.position_tolerance = options.handover[1];
+    solveIk(model, data, ws.ik_, target, ws.start_, ccd, ws.ccd_);
+    iterations += ws.ccd_.iterations;
+    ws.q_ = ws.ccd_.q;
+    return localPhase(iterations);
+  }
+
+  /// Runs attempts until `accept(q)` says to stop, the budget ends or the attempt cap; keeps
+  /// the configuration of least error in ws.best_q_.
+  template <class Accept>
+  void run(const Eigen::Ref<const VectorXd>& seed, IkResult& result, Accept accept) {
+    const auto start = Clock::now();
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options.timeout));
+    ws.rng_.seed(options.seed);
+    double best_ratio = std::numeric_limits<double>::infinity();
+    result.iterations = 0;
+    result.attempts = 0;
+    result.status = IkStatus::kTimeLimit;
+    bool found = false;
+    while (true) {
+      if (options.max_attempts > 0 && result.attempts >= options.max_attempts) {
+        if (!found) result.status = IkStatus::kAttemptLimit;
+        break;
+      }
+      if (result.attempts > 0 && Clock::now() >= deadline) break;
+      if (result.attempts == 0) {
+        for (int i = 0; i < model.nq(); ++i) ws.start_[i] = limitValue(model.variable(i), seed[i]);
+      } else {
+        randomConfiguration(model, ws.rng_, ws.start_);
+      }
+      ++result.attempts;
+      const bool success = attempt(result.iterations);
+      // The configuration of least weighted error, relative to the tolerances, is kept.
+      const double ratio = toleranceRatio(goalFrameError(data.X_BE, target).cwiseProduct(weights),
+                                          options.tolerance);
+      if (success) {
+        found = true;
+        result.status = IkStatus::kSuccess;
+        if (accept(ws.q_)) break;
+      } else if (!found && ratio < best_ratio) {
+        best_ratio = ratio;
+        keep(ws.q_);
+      }
+    }
+    result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  /// Keeps q as the configuration the solve returns.
+  void keep(const VectorXd& q) { ws.best_q_ = q; }
+
+  /// The kept configuration into the result, with its errors.
+  void finish(IkResult& result) {
+    if (result.q.size() != model.nq()) result.q.resize(model.nq());
+    result.q = ws.best_q_;
+    forwardKinematics(model, data, result.q);
+    const Vector6d e = goalFrameError(data.X_BE, target);
+    result.orientation_error = e.head<3>().norm();
+    result.position_error = e.tail<3>().norm();
+  }
+};
+
+namespace {
+
+void validate(const KinematicModel& model, const IkTarget& target,
+              const Eigen::Ref<const VectorXd>& seed, const SolveOptions& options) {
+  if (seed.size() != model.nq()) {
+    throw std::invalid_argument("the seed has size " + std::to_string(seed.size()) + ", model '" +
+                                model.name() + "' has " + std::to_string(model.nq()) +
+                                " variables");
+  }
+  if (!seed.allFinite()) throw std::invalid_argument("the seed is not finite");
+  if (!target.X_BG.matrix().allFinite()) throw std::invalid_argument("the target is not finite");
+  if (!(options.tolerance.array() > 0.0).all()) {
+    throw std::invalid_argument("solve tolerances must be positive (infinity for a free axis)");
+  }
+  if (!(options.timeout > 0.0)) throw std::invalid_argument("the solve timeout must be positive");
+  if (options.max_attempts < 0) throw std::invalid_argument("max_attempts is negative");
+  if (options.ccd_sweeps < 0 || options.local_iterations < 0) {
+    throw std::invalid_argument("ccd_sweeps and local_iterations must not be negative");
+  }
+  std::string why;
+  if (!supportsMethod(model, options.ccd_method, &why)) throw std::invalid_argument(why);
+}
+
+}  // namespace
+
+void solve(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+           const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+           const SolveOptions& options, IkResult& result) {
+  validate(model, target, seed, options);
+  SolverInternals s{model, data, workspace, target, options};
+  if (options.preference == SolvePreference::kFirst) {
+    s.run(seed, result, [&](const VectorXd& q) {
+      s.keep(q);
+      return true;
+    });
+  } else {
+    double nearest = std::numeric_limits<double>::infinity();
+    s.run(seed, result, [&](const VectorXd& q) {
+      const double d = configurationDistance(model, q, seed);
+      if (d < nearest) {
+        nearest = d;
+        s.keep(q);
+      }
+      return d <= options.min_solution_distance;  // the seed itself solves it: nothing is nearer
+    });
+  }
+  s.finish(result);
+}
+
+IkResult solve(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+               const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+               const SolveOptions& options) {
+  IkResult result;
+  result.q.resize(model.nq());
+  solve(model, data, workspace, target, seed, options, result);
+  return result;
+}
+
+int solveMany(const KinematicModel& model, KinematicData& data, SolverWorkspace& workspace,
+              const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
+              const SolveOptions& options, int max_solutions, std::vector<VectorXd>& solutions) {
+  validate(model, target, seed, options);
+  if (max_solutions < 1) throw std::invalid_argument("max_solutions must be at least 1");
+  solutions.clear();
+  SolverInternals s{model, data, workspace, target, options};
+  IkResult result;
+  s.run(seed, result, [&](const VectorXd& q) {
+    for (const VectorXd& other : solutions) {
+      if (configurationDistance(model, q, other) < options.min_solution_distance) return false;
+    }
+    solutions.push_back(q);
+    return static_cast<int>(solutions.size()) >= max_solutions;
+  });
+  return static_cast<int>(solutions.size());
+}
+
+}  // namespace cyclik

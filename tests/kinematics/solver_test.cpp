@@ -1,0 +1,265 @@
+// The production solve: 1e-5 closure on random reachable goals, limits, target kinds (position
+// only, a free axis, weights), several solutions, the nearest-to-seed mode, determinism, bad
+// input, and several threads solving at once (run under ThreadSanitizer in CI).
+
+#include <gtest/gtest.h>
+
+#include <thread>
+#include <vector>
+
+#include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/kinematics/random.hpp"
+#include "cyclik/kinematics/solver.hpp"
+#include "support/test_models.hpp"
+
+namespace cyclik {
+namespace {
+
+/// Options that end by the attempt cap, never by the clock, so tests do not depend on speed.
+SolveOptions capped(int attempts = 50) {
+  SolveOptions o;
+  o.timeout = 60.0;
+  o.max_attempts = attempts;
+  o.seed = 5;
+  return o;
+}
+
+struct Closure {
+  int goals = 0, successes = 0, wrong = 0, outside = 0;
+};
+
+/// Random reachable goals from random seeds; every success checked by an independent FK.
+Closure closure(const KinematicModel& model, const SolveOptions& options, int goals, unsigned seed,
+                bool position_only = false) {
+  KinematicData data(model), check(model);
+  SolverWorkspace workspace(model);
+  IkResult result;
+  Rng rng(seed);
+  Closure c;
+  for (int k = 0; k < goals; ++k) {
+    const VectorXd q_goal = randomConfiguration(model, rng);
+    const VectorXd q_seed = randomConfiguration(model, rng);
+    forwardKinematics(model, check, q_goal);
+    IkTarget target = IkTarget::pose(check.X_BE);
+    target.position_only = position_only;
+    solve(model, data, workspace, target, q_seed, options, result);
+    ++c.goals;
+    if (!withinLimits(model, result.q)) ++c.outside;
+    if (!result.success()) continue;
+    ++c.successes;
+    forwardKinematics(model, check, result.q);
+    if (!withinTolerance(check.X_BE, target, options.tolerance)) ++c.wrong;
+  }
+  return c;
+}
+
+TEST(Solver, ReachesOneMicrometreOnRandomGoals) {
+  // >= 99 % on the industrial arm; >= 95 % on the odd every-joint-type chain (97 % measured).
+  for (const auto& [model, share] :
+       {std::pair{test::industrialArm(), 0.99}, std::pair{test::everyJointType(), 0.95}}) {
+    const Closure c = closure(model, capped(), 300, 3);
+    EXPECT_GE(c.successes, share * c.goals) << model.name();
+    EXPECT_EQ(c.wrong, 0) << model.name();
+    EXPECT_EQ(c.outside, 0) << model.name();
+  }
+}
+
+TEST(Solver, CoupledChainReachesItsGoals) {
+  const KinematicModel model = test::figure2Chain();
+  const Closure c = closure(model, capped(100), 200, 4);
+  EXPECT_GE(c.successes, 190) << model.name();
+  EXPECT_EQ(c.wrong, 0);
+  EXPECT_EQ(c.outside, 0);
+}
+
+TEST(Solver, PositionOnlyTargets) {
+  const KinematicModel model = test::industrialArm();
+  const Closure c = closure(model, capped(), 200, 6, true);
+  EXPECT_GE(c.successes, 198);
+  EXPECT_EQ(c.wrong, 0);
+}
+
+TEST(Solver, FreeRotationAboutTheToolAxis) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  Rng rng(8);
+  int successes = 0;
+  for (int k = 0; k < 100; ++k) {
+    forwardKinematics(model, data, randomConfiguration(model, rng));
+    Isometry3d goal = data.X_BE;
+    // Turn the goal about its own z axis: with that axis free, the original pose still solves it.
+    goal.linear() = goal.linear() * Eigen::AngleAxisd(1.0, Vector3d::UnitZ()).toRotationMatrix();
+    const IkTarget target = IkTarget::poseWithFreeAxis(goal, 2);
+    const IkResult r =
+        solve(model, data, workspace, target, randomConfiguration(model, rng), capped());
+    if (!r.success()) continue;
+    ++successes;
+    forwardKinematics(model, data, r.q);
+    const Vector6d e = goalFrameError(data.X_BE, target);
+    EXPECT_LE(e.head<2>().cwiseAbs().maxCoeff(), 1e-5);  // x and y rotation held
+    EXPECT_LE(e.tail<3>().cwiseAbs().maxCoeff(), 1e-5);  // position held
+    // The tool z axis points where the goal's does.
+    EXPECT_NEAR(data.X_BE.linear().col(2).dot(goal.linear().col(2)), 1.0, 1e-9);
+  }
+  EXPECT_GE(successes, 98);
+}
+
+TEST(Solver, WeightsTradePositionAgainstOrientation) {
+  // An unreachable goal: with orientation weighted down, the solve gets closer in position.
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  Isometry3d goal = Isometry3d::Identity();
+  goal.translation() << 2.0, 0.0, 0.64;  // beyond the reach, with the tool pointing back
+  goal.linear() = Eigen::AngleAxisd(test::kPi / 2, Vector3d::UnitY()).toRotationMatrix();
+  IkTarget balanced = IkTarget::pose(goal);
+  IkTarget position_first = balanced;
+  position_first.weights.head<3>().setConstant(0.01);
+  SolveOptions options = capped(20);
+  const IkResult a = solve(model, data, workspace, balanced, VectorXd::Zero(6), options);
+  const IkResult b = solve(model, data, workspace, position_first, VectorXd::Zero(6), options);
+  EXPECT_LT(b.position_error, a.position_error);
+}
+
+TEST(Solver, SameSeedSameResult) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace w1(model), w2(model);
+  Rng rng(1);
+  forwardKinematics(model, data, randomConfiguration(model, rng));
+  const IkTarget target = IkTarget::pose(data.X_BE);
+  const VectorXd seed = randomConfiguration(model, rng);
+  const IkResult a = solve(model, data, w1, target, seed, capped());
+  const IkResult b = solve(model, data, w2, target, seed, capped());
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.attempts, b.attempts);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Solver, NearestToSeedPrefersTheSeedsNeighbourhood) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  Rng rng(12);
+  int nearer_or_equal = 0, close_to_path = 0;
+  for (int k = 0; k < 40; ++k) {
+    const VectorXd q_goal = randomConfiguration(model, rng);
+    forwardKinematics(model, data, q_goal);
+    const IkTarget target = IkTarget::pose(data.X_BE);
+    // A seed near the goal configuration, as on a path: the nearest mode returns that branch.
+    VectorXd seed = q_goal;
+    for (int i = 0; i < 6; ++i) seed[i] += uniformReal(rng, -0.05, 0.05);
+    seed = seed.cwiseMax(model.lowerLimits()).cwiseMin(model.upperLimits());
+    SolveOptions first = capped(30), nearest = capped(30);
+    nearest.preference = SolvePreference::kNearestToSeed;
+    const VectorXd random_seed = randomConfiguration(model, rng);
+    const IkResult a = solve(model, data, workspace, target, random_seed, first);
+    const IkResult b = solve(model, data, workspace, target, random_seed, nearest);
+    ASSERT_TRUE(a.success() && b.success());
+    if (configurationDistance(model, b.q, random_seed) <=
+        configurationDistance(model, a.q, random_seed) + 1e-12) {
+      ++nearer_or_equal;
+    }
+    const IkResult c = solve(model, data, workspace, target, seed, nearest);
+    ASSERT_TRUE(c.success());
+    if (configurationDistance(model, c.q, q_goal) < 0.01) ++close_to_path;
+  }
+  EXPECT_EQ(nearer_or_equal, 40);
+  EXPECT_GE(close_to_path, 38);
+}
+
+TEST(Solver, SeveralDistinctSolutions) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model), check(model);
+  SolverWorkspace workspace(model);
+  Rng rng(21);
+  forwardKinematics(model, data, randomConfiguration(model, rng));
+  const IkTarget target = IkTarget::pose(data.X_BE);
+  SolveOptions options = capped(200);
+  options.min_solution_distance = 0.1;
+  std::vector<VectorXd> solutions;
+  const int n = solveMany(model, data, workspace, target, VectorXd::Zero(6), options, 4, solutions);
+  EXPECT_GE(n, 2);
+  EXPECT_LE(n, 4);
+  for (size_t i = 0; i < solutions.size(); ++i) {
+    forwardKinematics(model, check, solutions[i]);
+    EXPECT_TRUE(withinTolerance(check.X_BE, target, options.tolerance));
+    EXPECT_TRUE(withinLimits(model, solutions[i]));
+    for (size_t j = 0; j < i; ++j) {
+      EXPECT_GE(configurationDistance(model, solutions[i], solutions[j]), 0.1);
+    }
+  }
+}
+
+TEST(Solver, UnreachableGoalEndsWithStatusAndBestConfiguration) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  const IkResult r = solve(model, data, workspace, IkTarget::position(Vector3d(4, 0, 0)),
+                           VectorXd::Zero(6), capped(5));
+  EXPECT_EQ(r.status, IkStatus::kAttemptLimit);
+  EXPECT_EQ(r.attempts, 5);
+  EXPECT_TRUE(withinLimits(model, r.q));
+  // Stretched toward the goal: the shoulder is 3.80 m from it and the arm reaches 1.51 m from
+  // the shoulder, so no configuration comes nearer than 2.29 m.
+  EXPECT_GT(r.position_error, 2.28);
+  EXPECT_LT(r.position_error, 2.35);
+  SolveOptions timed;
+  timed.timeout = 0.002;
+  const IkResult t = solve(model, data, workspace, IkTarget::position(Vector3d(4, 0, 0)),
+                           VectorXd::Zero(6), timed);
+  EXPECT_EQ(t.status, IkStatus::kTimeLimit);
+}
+
+TEST(Solver, BadInputIsRefused) {
+  const KinematicModel model = test::industrialArm();
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  EXPECT_THROW(solve(model, data, workspace, IkTarget{}, VectorXd::Zero(3)), std::invalid_argument);
+  IkTarget bad;
+  bad.X_BG.translation().y() = std::nan("");
+  EXPECT_THROW(solve(model, data, workspace, bad, VectorXd::Zero(6)), std::invalid_argument);
+  SolveOptions options;
+  options.tolerance[3] = 0.0;
+  EXPECT_THROW(solve(model, data, workspace, IkTarget{}, VectorXd::Zero(6), options),
+               std::invalid_argument);
+  const KinematicModel coupled = test::figure2Chain();
+  KinematicData coupled_data(coupled);
+  SolverWorkspace coupled_workspace(coupled);
+  options = SolveOptions{};
+  options.ccd_method = IkMethod::kFccd;
+  EXPECT_THROW(
+      solve(coupled, coupled_data, coupled_workspace, IkTarget{}, VectorXd::Zero(4), options),
+      std::invalid_argument);
+}
+
+TEST(Solver, ThreadsSolvingAtOnceAgreeWithOneThread) {
+  const KinematicModel model = test::industrialArm();
+  Rng rng(31);
+  KinematicData data(model);
+  std::vector<IkTarget> targets;
+  std::vector<VectorXd> seeds;
+  for (int k = 0; k < 40; ++k) {
+    forwardKinematics(model, data, randomConfiguration(model, rng));
+    targets.push_back(IkTarget::pose(data.X_BE));
+    seeds.push_back(randomConfiguration(model, rng));
+  }
+  auto run = [&](int first, int step, std::vector<VectorXd>& out) {
+    KinematicData d(model);
+    SolverWorkspace w(model);
+    for (size_t k = static_cast<size_t>(first); k < targets.size();
+         k += static_cast<size_t>(step)) {
+      out[k] = solve(model, d, w, targets[k], seeds[k], capped()).q;
+    }
+  };
+  std::vector<VectorXd> sequential(targets.size()), parallel(targets.size());
+  run(0, 1, sequential);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) threads.emplace_back(run, t, 4, std::ref(parallel));
+  for (auto& thread : threads) thread.join();
+  for (size_t k = 0; k < targets.size(); ++k) EXPECT_EQ(sequential[k], parallel[k]) << k;
+}
+
+}  // namespace
+}  // namespace cyclik
