@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "cyclik/kinematics/kinematics.hpp"
@@ -65,15 +66,17 @@ struct IkInternals {
 
   /// Makes X_BM[0..last] consistent with data.theta.
   void ensureFrames(int last) {
-    Isometry3d f;
     for (int j = ws.valid_frames_; j <= last; ++j) {
-      const Actuator& a = model.actuators()[static_cast<size_t>(j)];
-      Isometry3d& X_BM = data.X_BM[static_cast<size_t>(j)];
+      const size_t k = static_cast<size_t>(j);
+      // f_j is recomputed only when theta_j changed (a sweep changes one joint at a time).
+      if (ws.local_theta_[j] != data.theta[j]) {
+        internal::actuatorTransform(model.actuators()[k], data.theta[j], ws.local_[k]);
+        ws.local_theta_[j] = data.theta[j];
+      }
       if (j == 0) {
-        internal::actuatorTransform(a, data.theta[j], X_BM);
+        data.X_BM[k] = ws.local_[k];
       } else {
-        internal::actuatorTransform(a, data.theta[j], f);
-        internal::compose(data.X_BM[static_cast<size_t>(j) - 1], f, X_BM);
+        internal::compose(data.X_BM[k - 1], ws.local_[k], data.X_BM[k]);
       }
       ++ws.transform_products;
     }
@@ -493,7 +496,10 @@ IkWorkspace::IkWorkspace(const KinematicModel& model)
     : q_(VectorXd::Zero(model.nq())),
       q_trial_(VectorXd::Zero(model.nq())),
       dq_(VectorXd::Zero(model.nq())),
-      J_(Matrix6Xd::Zero(6, model.nq())) {
+      J_(Matrix6Xd::Zero(6, model.nq())),
+      local_(static_cast<size_t>(model.numActuators()), Isometry3d::Identity()),
+      local_theta_(
+          VectorXd::Constant(model.numActuators(), std::numeric_limits<double>::quiet_NaN())) {
   for (int i = 0; i < model.nq(); ++i) base_to_tip_.push_back(i);
   std::stable_sort(base_to_tip_.begin(), base_to_tip_.end(), [&model](int a, int b) {
     return model.variable(a).actuators.front() < model.variable(b).actuators.front();

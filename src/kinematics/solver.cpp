@@ -110,7 +110,7 @@ struct SolverInternals {
       for (int pass = 0; pass < 3; ++pass) {
         Matrix6d A = ws.J_ * ws.J_.transpose();
         A.diagonal().array() += lambda;
-        const Vector6d y = A.ldlt().solve(r);
+        const Vector6d y = A.llt().solve(r);  // A is positive definite: lambda > 0
         ws.dq_.noalias() = ws.J_.transpose() * y;
         bool blocked = false;
         for (int i = 0; i < model.nq(); ++i) {

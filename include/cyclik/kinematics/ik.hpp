@@ -147,6 +147,8 @@ class IkWorkspace {
   VectorXd q_trial_;
   VectorXd dq_;
   Matrix6Xd J_;
+  std::vector<Isometry3d> local_;  // f_j(theta_j) of each actuator, valid for local_theta_[j]
+  VectorXd local_theta_;
   std::vector<int> tip_to_base_;  // variables by first actuator, descending
   std::vector<int> base_to_tip_;
   std::vector<Group> groups_;  // VAR-GROUPS, base to tip

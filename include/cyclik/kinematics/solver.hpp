@@ -37,10 +37,10 @@ struct SolveOptions {
   /// phase once within `handover` ([orientation (rad), position (m)]).
   IkMethod ccd_method = IkMethod::kNccd;
   double sigma = 0.15;
-  int ccd_sweeps = 12;
+  int ccd_sweeps = 5;
   Eigen::Vector2d handover = Eigen::Vector2d(0.2, 0.02);
   /// Local phase: at most this many damped least-squares iterations per attempt.
-  int local_iterations = 25;
+  int local_iterations = 20;
 
   /// solveMany(): solutions closer than this (max-norm in joint space, continuous joints
   /// modulo 2 pi) count as the same.
