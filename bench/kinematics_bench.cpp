@@ -1,6 +1,6 @@
-// Google Benchmark: forward kinematics, the tip Jacobian, and one iteration of each of the
-// paper's IK methods (measured as a 100-iteration attempt on an unreachable goal, per iteration)
-// on the project's KR16 model and on the 7-dof IA20.
+// Google Benchmark: forward kinematics, the tip Jacobian, one iteration of each of the paper's IK
+// methods (measured as a 100-iteration attempt on an unreachable goal, per iteration), and one
+// production solve, on the project's KR16 model and on the 7-dof IA20.
 //
 //   build/bench/kinematics_bench [--benchmark_filter=...]
 
@@ -11,6 +11,7 @@
 #include "cyclik/kinematics/ik.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/kinematics/random.hpp"
+#include "cyclik/kinematics/solver.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 
 namespace {
@@ -82,6 +83,34 @@ BENCHMARK(BM_Iteration)
                     static_cast<int>(IkMethod::kPccd),
                     static_cast<int>(IkMethod::kJacobianTranspose),
                     static_cast<int>(IkMethod::kPseudoInverse)}});
+
+void BM_Solve(benchmark::State& state) {
+  // The production solve (1e-5, 5 ms) on random reachable goals from random seeds.
+  const KinematicModel& m = model(static_cast<int>(state.range(0)));
+  KinematicData data(m);
+  SolverWorkspace workspace(m);
+  IkResult result;
+  result.q.resize(m.nq());
+  Rng rng(3);
+  std::vector<IkTarget> targets;
+  std::vector<VectorXd> seeds;
+  for (int k = 0; k < 256; ++k) {
+    forwardKinematics(m, data, randomConfiguration(m, rng));
+    targets.push_back(IkTarget::pose(data.X_BE));
+    seeds.push_back(randomConfiguration(m, rng));
+  }
+  SolveOptions options;
+  size_t k = 0;
+  int successes = 0;
+  for (auto _ : state) {
+    solve(m, data, workspace, targets[k & 255], seeds[k & 255], options, result);
+    successes += result.success() ? 1 : 0;
+    ++k;
+  }
+  state.counters["success"] = static_cast<double>(successes) / static_cast<double>(k);
+  label(state, m);
+}
+BENCHMARK(BM_Solve)->Arg(0)->Arg(1);
 
 }  // namespace
 
