@@ -6,7 +6,7 @@ if(NOT TARGET urdfdom::urdfdom_model)
 endif()
 
 # cyclik::collision: FCL 0.7 (imported target `fcl`, no namespace) and assimp 5.2 (private).
-option(CYCLIK_BUILD_COLLISION "Build the collision component (FCL, assimp)" OFF)
+option(CYCLIK_BUILD_COLLISION "Build the collision component (FCL, assimp)" ON)
 if(CYCLIK_BUILD_COLLISION)
   find_package(fcl 0.7 REQUIRED)
   find_package(assimp REQUIRED)

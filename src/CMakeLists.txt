@@ -23,7 +23,7 @@ set_target_properties(cyclik_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT
 add_library(cyclik::kinematics ALIAS cyclik_kinematics)
 
 # cyclik::urdf: URDF -> KinematicModel. urdfdom stays private.
-add_library(cyclik_urdf ${_cyclik_lib_type} urdf/urdf_loader.cpp)
+add_library(cyclik_urdf ${_cyclik_lib_type} urdf/urdf_loader.cpp urdf/urdf_collision.cpp)
 target_link_libraries(cyclik_urdf PUBLIC cyclik_kinematics PRIVATE urdfdom::urdfdom_model cyclik_warnings)
 set_target_properties(cyclik_urdf PROPERTIES EXPORT_NAME urdf OUTPUT_NAME cyclik_urdf
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -37,7 +37,7 @@ endif()
 # cyclik::cyclik: everything that was built.
 add_library(cyclik_cyclik INTERFACE)
 target_link_libraries(cyclik_cyclik INTERFACE cyclik_kinematics cyclik_urdf
-  $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik_collision>)
+  $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik::collision>)
 set_target_properties(cyclik_cyclik PROPERTIES EXPORT_NAME cyclik)
 add_library(cyclik::cyclik ALIAS cyclik_cyclik)
 

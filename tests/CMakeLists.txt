@@ -9,12 +9,13 @@ set(_cyclik_test_definitions
   CYCLIK_SHARED_ROBOTS_DIR="${CYCLIK_SHARED_ROBOTS_DIR}"
   CYCLIK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+set(_cyclik_tests_dir ${CMAKE_CURRENT_SOURCE_DIR})
 function(cyclik_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main
                         cyclik_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${_cyclik_tests_dir} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${_cyclik_test_definitions})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,0 +1,125 @@
+#pragma once
+
+/// The immutable collision model of a robot (the Model half of the Model/Data split): the FCL
+/// geometry of every link, meshes loaded once and shared, and the allowed-collision matrix.
+
+#include <fcl/geometry/collision_geometry.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cyclik/collision/allowed_collision_matrix.hpp"
+#include "cyclik/kinematics/kinematic_data.hpp"
+#include "cyclik/kinematics/kinematic_model.hpp"
+#include "cyclik/kinematics/types.hpp"
+#include "cyclik/urdf/urdf_collision.hpp"
+
+namespace cyclik {
+
+/// A link with geometry.
+struct CollisionLink {
+  std::string name;
+  /// The nearest ancestor link with geometry (index into CollisionModel::links()), -1 if none:
+  /// the two are adjacent.
+  int parent = -1;
+  /// The KinematicModel frame the link moves with.
+  int frame = 0;
+  /// The joints off the chain between that frame and the link (see LinkGeometry).
+  std::vector<BranchJoint> branch;
+  Isometry3d X_ML = Isometry3d::Identity();
+  /// True if a branch joint follows a chain actuator (the pose is recomputed per state);
+  /// otherwise the link is rigidly attached to its frame.
+  bool driven_branch = false;
+};
+
+/// One geometry of a link (a URDF `<collision>` element).
+struct RobotShape {
+  int link = 0;     ///< index into CollisionModel::links()
+  int element = 0;  ///< index of its `<collision>` element in the link
+  ShapeDescription description;
+  Isometry3d X_LG = Isometry3d::Identity();  ///< the geometry frame in the link frame
+  /// The FCL geometry: Boxd, Cylinderd, Sphered, or a shared MeshGeometry (BVHModel<OBBRSS>).
+  /// Never modified after the model is built.
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+};
+
+/// The collision model. Build it with loadCollisionModel() or buildCollisionModel(); it starts
+/// with the adjacency matrix (adjacentLinksMatrix()). Copies share the meshes. Per-thread state
+/// lives in CollisionData.
+class CollisionModel {
+ public:
+  /// The kinematic model it was built for (a copy).
+  const KinematicModel& kinematics() const { return kinematics_; }
+  const std::string& source() const { return source_; }
+  const std::string& robotName() const { return robot_; }
+
+  /// The links with geometry, parents before children.
+  const std::vector<CollisionLink>& links() const { return links_; }
+  const CollisionLink& link(int i) const { return links_.at(static_cast<size_t>(i)); }
+  /// Index of a link with geometry. @throws std::invalid_argument if there is none.
+  int linkIndex(const std::string& name) const;
+  /// -1 if there is no link with geometry of that name.
+  int findLink(const std::string& name) const;
+  /// True if `name` is a URDF link at or below the base, with or without geometry.
+  bool isUrdfLink(const std::string& name) const;
+
+  const std::vector<RobotShape>& shapes() const { return shapes_; }
+  /// Number of distinct mesh files (file and scale) loaded; shapes share them.
+  int numMeshes() const { return num_meshes_; }
+
+  const AllowedCollisionMatrix& allowedCollisions() const { return acm_; }
+  /// A copy with another matrix (over the same links, in the order of links()).
+  /// @throws std::invalid_argument if the matrix's links differ.
+  CollisionModel withAllowedCollisions(const AllowedCollisionMatrix& acm) const;
+
+  /// The shape pairs (i < j) self-collision queries check: different links whose pair the
+  /// matrix does not allow.
+  const std::vector<std::pair<int, int>>& selfCheckPairs() const { return self_pairs_; }
+
+  /// X_AG: shape i in the moving frame of KinematicModel actuator actuatorOf(i) (-1: the base
+  /// frame), valid for shapes of links without a driven branch.
+  const Isometry3d& shapeInActuator(int i) const { return X_AG_[static_cast<size_t>(i)]; }
+  int actuatorOf(int i) const { return shape_actuator_[static_cast<size_t>(i)]; }
+
+ private:
+  friend CollisionModel buildCollisionModel(const KinematicModel& kinematics,
+                                            const RobotGeometry& geometry);
+  explicit CollisionModel(const KinematicModel& kinematics) : kinematics_(kinematics) {}
+  void updatePairs();
+
+  KinematicModel kinematics_;
+  std::string source_;
+  std::string robot_;
+  std::vector<CollisionLink> links_;
+  std::vector<std::string> urdf_links_;  // sorted
+  std::vector<RobotShape> shapes_;
+  std::vector<Isometry3d> X_AG_;
+  std::vector<int> shape_actuator_;
+  int num_meshes_ = 0;
+  AllowedCollisionMatrix acm_;
+  std::vector<std::pair<int, int>> self_pairs_;
+};
+
+/// The FCL model of a robot geometry description (loadUrdfGeometry()): boxes, cylinders and
+/// spheres as FCL primitives, meshes through loadMesh() (each file and scale loaded once).
+/// Links without geometry are left out of links().
+/// @throws cyclik::Error naming the description's file and the link's `<collision>` element
+/// when a mesh cannot be loaded (missing, unreadable, corrupt, empty) or a size is not positive.
+CollisionModel buildCollisionModel(const KinematicModel& kinematics, const RobotGeometry& geometry);
+
+/// loadUrdfGeometry() then buildCollisionModel().
+CollisionModel loadCollisionModel(const std::string& urdf_path, const KinematicModel& kinematics,
+                                  const UrdfGeometryOptions& options = {});
+
+/// X_BL of link `link` (an index into model.links()) at the state of `kinematic_data`.
+/// @pre forwardKinematics(model.kinematics(), kinematic_data, q) was called.
+Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
+                         int link);
+
+/// X_BG of shape `shape` at the state of `kinematic_data` (the pose its FCL object gets).
+Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,
+                          int shape);
+
+}  // namespace cyclik

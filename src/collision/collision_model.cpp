@@ -1,0 +1,263 @@
+#include "cyclik/collision/collision_model.hpp"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "cyclik/collision/mesh_loader.hpp"
+#include "cyclik/kinematics/error.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
+#include "internal.hpp"
+
+namespace cyclik {
+
+namespace internal {
+
+namespace {
+
+void checkPositive(double value, const char* what, const std::string& source,
+                   const std::string& element) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    std::ostringstream text;
+    text << "the " << what << " " << value << " is not positive and finite";
+    throw Error(source, element, text.str(), "sizes, radii, lengths and scales must be positive");
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> makePrimitive(const ShapeDescription& shape,
+                                                       const std::string& source,
+                                                       const std::string& element) {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  switch (shape.type) {
+    case ShapeType::kBox:
+      for (int k = 0; k < 3; ++k) checkPositive(shape.size[k], "box size", source, element);
+      geometry = std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+      break;
+    case ShapeType::kCylinder:
+      checkPositive(shape.radius, "cylinder radius", source, element);
+      checkPositive(shape.length, "cylinder length", source, element);
+      geometry = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+      break;
+    case ShapeType::kSphere:
+      checkPositive(shape.radius, "sphere radius", source, element);
+      geometry = std::make_shared<fcl::Sphered>(shape.radius);
+      break;
+    case ShapeType::kMesh:
+      throw Error(source, element, "a mesh is not a primitive");
+  }
+  geometry->computeLocalAABB();
+  return geometry;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> MeshCache::get(const std::string& path,
+                                                        const Vector3d& scale,
+                                                        const std::string& source,
+                                                        const std::string& element) {
+  for (const Entry& e : entries_) {
+    if (e.path == path && e.scale == scale) return e.geometry;
+  }
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  try {
+    geometry = loadMesh(path, scale);
+  } catch (const Error& e) {
+    throw Error(source, element, "mesh " + path + ": " + e.message(), e.hint());
+  }
+  entries_.push_back({path, scale, geometry});
+  return geometry;
+}
+
+}  // namespace internal
+
+namespace {
+
+/// X_MF of a model frame: the frame in its actuator's moving frame (or in B).
+const Frame& modelFrame(const KinematicModel& model, int frame) {
+  return model.frames().at(static_cast<size_t>(frame));
+}
+
+/// The pose of the link in its chain frame F, branch joints at the values of kinematic_data
+/// (or at their fixed values when theta is null).
+Isometry3d linkInFrame(const CollisionLink& link, const VectorXd* theta) {
+  Isometry3d X = Isometry3d::Identity();
+  for (const BranchJoint& b : link.branch) {
+    const double value = b.actuator >= 0 && theta != nullptr
+                             ? b.multiplier * (*theta)[b.actuator] + b.offset
+                             : b.value;
+    X = X * b.X_PJ * motionTransform(b.motion, value);
+  }
+  return X * link.X_ML;
+}
+
+}  // namespace
+
+int CollisionModel::findLink(const std::string& name) const {
+  for (size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int CollisionModel::linkIndex(const std::string& name) const {
+  const int i = findLink(name);
+  if (i < 0) {
+    throw std::invalid_argument("robot '" + robot_ + "' has no link with geometry named '" + name +
+                                "'");
+  }
+  return i;
+}
+
+bool CollisionModel::isUrdfLink(const std::string& name) const {
+  return std::binary_search(urdf_links_.begin(), urdf_links_.end(), name);
+}
+
+CollisionModel CollisionModel::withAllowedCollisions(const AllowedCollisionMatrix& acm) const {
+  if (acm.size() != static_cast<int>(links_.size())) {
+    throw std::invalid_argument("the allowed-collision matrix has " + std::to_string(acm.size()) +
+                                " links, the model " + std::to_string(links_.size()));
+  }
+  for (size_t i = 0; i < links_.size(); ++i) {
+    if (acm.links()[i] != links_[i].name) {
+      throw std::invalid_argument("the allowed-collision matrix's link " + std::to_string(i) +
+                                  " is '" + acm.links()[i] + "', the model's '" + links_[i].name +
+                                  "'");
+    }
+  }
+  CollisionModel copy = *this;
+  copy.acm_ = acm;
+  copy.updatePairs();
+  return copy;
+}
+
+void CollisionModel::updatePairs() {
+  self_pairs_.clear();
+  for (size_t i = 0; i < shapes_.size(); ++i) {
+    for (size_t j = i + 1; j < shapes_.size(); ++j) {
+      const int a = shapes_[i].link;
+      const int b = shapes_[j].link;
+      if (a != b && !acm_.allowed(a, b)) {
+        self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  }
+}
+
+CollisionModel buildCollisionModel(const KinematicModel& kinematics,
+                                   const RobotGeometry& geometry) {
+  CollisionModel model(kinematics);
+  model.source_ = geometry.source;
+  model.robot_ = geometry.robot;
+  internal::MeshCache meshes;
+  std::map<std::string, int> index_of;  // links with geometry
+  std::map<std::string, std::string> parent_of;
+  for (const LinkGeometry& g : geometry.links) {
+    model.urdf_links_.push_back(g.link);
+    parent_of[g.link] = g.parent_link;
+    if (g.frame < 0 || g.frame >= static_cast<int>(kinematics.frames().size())) {
+      throw Error(geometry.source, "link '" + g.link + "'",
+                  "the link's frame index is not a frame of the kinematic model");
+    }
+    for (const BranchJoint& b : g.branch) {
+      if (b.actuator >= kinematics.numActuators()) {
+        throw Error(geometry.source, "joint '" + b.name + "'",
+                    "the joint's actuator index is not an actuator of the kinematic model");
+      }
+    }
+    if (g.elements.empty()) continue;
+    CollisionLink link;
+    link.name = g.link;
+    link.frame = g.frame;
+    link.branch = g.branch;
+    link.X_ML = g.X_ML;
+    link.driven_branch = std::any_of(g.branch.begin(), g.branch.end(),
+                                     [](const BranchJoint& b) { return b.actuator >= 0; });
+    // The nearest ancestor with geometry.
+    for (std::string up = g.parent_link; !up.empty(); up = parent_of[up]) {
+      const auto found = index_of.find(up);
+      if (found != index_of.end()) {
+        link.parent = found->second;
+        break;
+      }
+    }
+    const int link_index = static_cast<int>(model.links_.size());
+    index_of[g.link] = link_index;
+    model.links_.push_back(std::move(link));
+
+    for (const GeometryElement& e : g.elements) {
+      const std::string element = "link '" + g.link + "', <" +
+                                  (geometry.visual ? "visual" : "collision") + "> number " +
+                                  std::to_string(e.index + 1);
+      RobotShape shape;
+      shape.link = link_index;
+      shape.element = e.index;
+      shape.description = e.shape;
+      shape.X_LG = e.X_LG;
+      if (!e.X_LG.matrix().allFinite()) {
+        throw Error(geometry.source, element, "non-finite geometry origin");
+      }
+      if (e.shape.type == ShapeType::kMesh) {
+        const std::string path = e.shape.mesh_path.empty() ? e.shape.mesh_uri : e.shape.mesh_path;
+        shape.geometry = meshes.get(path, e.shape.scale, geometry.source,
+                                    element + " <mesh filename=\"" + e.shape.mesh_uri + "\">");
+      } else {
+        shape.geometry = internal::makePrimitive(e.shape, geometry.source, element);
+      }
+      model.shapes_.push_back(std::move(shape));
+    }
+  }
+  std::sort(model.urdf_links_.begin(), model.urdf_links_.end());
+  model.num_meshes_ = meshes.size();
+
+  // Constant placements of shapes in their actuator's moving frame.
+  for (const RobotShape& shape : model.shapes_) {
+    const CollisionLink& link = model.links_[static_cast<size_t>(shape.link)];
+    const Frame& frame = modelFrame(kinematics, link.frame);
+    model.shape_actuator_.push_back(frame.actuator);
+    model.X_AG_.push_back(frame.X_MF * linkInFrame(link, nullptr) * shape.X_LG);
+  }
+
+  model.acm_ = adjacentLinksMatrix(model);
+  model.updatePairs();
+  return model;
+}
+
+CollisionModel loadCollisionModel(const std::string& urdf_path, const KinematicModel& kinematics,
+                                  const UrdfGeometryOptions& options) {
+  return buildCollisionModel(kinematics, loadUrdfGeometry(urdf_path, kinematics, options));
+}
+
+namespace {
+
+void checkKinematicData(const CollisionModel& model, const KinematicData& data) {
+  if (static_cast<int>(data.X_BM.size()) != model.kinematics().numActuators() ||
+      data.theta.size() != model.kinematics().numActuators()) {
+    throw std::invalid_argument("the KinematicData does not belong to the model of robot '" +
+                                model.robotName() + "'");
+  }
+}
+
+}  // namespace
+
+Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
+                         int link) {
+  checkKinematicData(model, kinematic_data);
+  const CollisionLink& l = model.links().at(static_cast<size_t>(link));
+  const Isometry3d X_BF = framePlacement(model.kinematics(), kinematic_data, l.frame);
+  return X_BF * linkInFrame(l, &kinematic_data.theta);
+}
+
+Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,
+                          int shape) {
+  const RobotShape& s = model.shapes().at(static_cast<size_t>(shape));
+  return linkPlacement(model, kinematic_data, s.link) * s.X_LG;
+}
+
+}  // namespace cyclik

@@ -1,0 +1,73 @@
+#pragma once
+
+// Helpers of the collision tests: fixture paths, the shared robots, errors.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "cyclik/collision/collision_model.hpp"
+#include "cyclik/kinematics/error.hpp"
+#include "cyclik/kinematics/kinematic_model.hpp"
+#include "cyclik/urdf/urdf_collision.hpp"
+#include "cyclik/urdf/urdf_loader.hpp"
+
+namespace cyclik::test {
+
+inline const std::string kDataDir = std::string(CYCLIK_TEST_DATA_DIR) + "/collision/data";
+inline const std::string kRobotsDir = CYCLIK_SHARED_ROBOTS_DIR;
+
+/// The cyclik::Error `f` throws, or nothing (other exceptions escape and fail the test).
+inline std::optional<Error> errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  return std::nullopt;
+}
+
+/// A robot of ../shared/robots: its URDF path, kinematic model and geometry description.
+struct SharedRobot {
+  std::string path;
+  KinematicModel kinematics;
+  RobotGeometry geometry;
+};
+
+inline std::string sharedRobotPath(const std::string& name) {
+  return kRobotsDir + "/" + name + "/" + name + ".urdf";
+}
+
+inline bool sharedRobotsPresent() {
+  return std::filesystem::exists(sharedRobotPath("franka_panda"));
+}
+
+inline SharedRobot loadSharedRobot(const std::string& name, const std::string& base,
+                                   const std::string& tip,
+                                   const UrdfGeometryOptions& options = {}) {
+  const std::string path = sharedRobotPath(name);
+  UrdfChain chain;
+  chain.base_link = base;
+  chain.tip_link = tip;
+  KinematicModel kinematics = loadUrdfModel(path, chain);
+  RobotGeometry geometry = loadUrdfGeometry(path, kinematics, options);
+  return SharedRobot{path, std::move(kinematics), std::move(geometry)};
+}
+
+inline SharedRobot loadPanda(const UrdfGeometryOptions& options = {}) {
+  return loadSharedRobot("franka_panda", "panda_link0", "panda_hand_tcp", options);
+}
+
+}  // namespace cyclik::test
+
+/// Skips the test when ../shared/robots is absent.
+#define CYCLIK_REQUIRE_SHARED_ROBOTS()                                           \
+  do {                                                                           \
+    if (!::cyclik::test::sharedRobotsPresent()) {                                \
+      GTEST_SKIP() << "the shared robots folder " << ::cyclik::test::kRobotsDir  \
+                   << " is absent: tests on real URDFs with meshes are skipped"; \
+    }                                                                            \
+  } while (false)

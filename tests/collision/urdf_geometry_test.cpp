@@ -1,0 +1,403 @@
+// The URDF geometry reader (cyclik::urdf): mesh URIs, links off the chain, bad input.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <tuple>
+
+#include "cyclik/collision/collision_model.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/urdf/urdf_collision.hpp"
+#include "cyclik/urdf/urdf_loader.hpp"
+#include "support.hpp"
+
+namespace cyclik {
+namespace {
+
+namespace fs = std::filesystem;
+using test::errorOf;
+using test::kDataDir;
+using ::testing::HasSubstr;
+
+const std::string kSource = "inline.urdf";
+
+std::string resolve(const std::string& uri, const std::string& base_dir,
+                    const std::vector<std::string>& package_dirs = {}) {
+  return resolveResourceUri(uri, base_dir, package_dirs, kSource, "link 'l'");
+}
+
+/// what() of the Error resolving `uri` throws; checks file and element are named.
+std::string resolveError(const std::string& uri, const std::string& base_dir,
+                         const std::vector<std::string>& package_dirs = {}) {
+  const auto e = errorOf([&] { resolve(uri, base_dir, package_dirs); });
+  if (!e) {
+    ADD_FAILURE() << "no error for " << uri;
+    return {};
+  }
+  EXPECT_EQ(e->file(), kSource);
+  EXPECT_EQ(e->element(), "link 'l'");
+  return e->what();
+}
+
+std::string canonical(const std::string& path) { return fs::canonical(path).string(); }
+
+// ----------------------------------------------------------------------------------------------
+// Mesh URIs
+
+TEST(ResourceUri, RelativeToTheBaseDirectory) {
+  EXPECT_EQ(resolve("cube.obj", kDataDir), canonical(kDataDir + "/cube.obj"));
+  EXPECT_EQ(resolve("./packages/demo_pkg/../../cube.obj", kDataDir),
+            canonical(kDataDir + "/cube.obj"));
+}
+
+TEST(ResourceUri, FileScheme) {
+  EXPECT_EQ(resolve("file://" + canonical(kDataDir + "/cube.obj"), kDataDir),
+            canonical(kDataDir + "/cube.obj"));
+  EXPECT_EQ(resolve("file://cube.obj", kDataDir), canonical(kDataDir + "/cube.obj"));
+}
+
+TEST(ResourceUri, PackageSchemeAgainstThePackageDirectories) {
+  const std::string packages = kDataDir + "/packages";
+  const std::string expected = canonical(packages + "/demo_pkg/meshes/cube.obj");
+  EXPECT_EQ(resolve("package://demo_pkg/meshes/cube.obj", "", {packages}), expected);
+  // The first directory that has the package wins; missing directories are skipped.
+  EXPECT_EQ(resolve("package://demo_pkg/meshes/cube.obj", "", {kDataDir + "/nowhere", packages}),
+            expected);
+}
+
+TEST(ResourceUri, PackageErrors) {
+  const std::string packages = kDataDir + "/packages";
+  EXPECT_THAT(resolveError("package://demo_pkg/meshes/cube.obj", kDataDir),
+              HasSubstr("no package directories were given"));
+  EXPECT_THAT(resolveError("package://other_pkg/meshes/cube.obj", "", {packages}),
+              HasSubstr("in no package directory"));
+  EXPECT_THAT(resolveError("package://demo_pkg", "", {packages}),
+              HasSubstr("package://<package>/<path>"));
+  // '..' out of the package directory is refused even though the file exists.
+  EXPECT_THAT(resolveError("package://demo_pkg/../../cube.obj", "", {packages}),
+              HasSubstr("outside the package directory"));
+}
+
+TEST(ResourceUri, RefusesFilesOutsideTheRoots) {
+  const std::string package_dir = kDataDir + "/packages/demo_pkg";
+  EXPECT_THAT(resolveError("../../cube.obj", package_dir), HasSubstr("outside the allowed"));
+  EXPECT_THAT(resolveError("file://" + canonical(kDataDir + "/cube.obj"), package_dir),
+              HasSubstr("outside the allowed"));
+  // A package directory is a root too.
+  EXPECT_EQ(resolve("../../cube.obj", package_dir, {kDataDir}), canonical(kDataDir + "/cube.obj"));
+}
+
+TEST(ResourceUri, RootsCompareWholePathComponents) {
+  const fs::path scratch = fs::temp_directory_path() / "cyclik_uri_test";
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "robots");
+  fs::create_directories(scratch / "robots2");
+  fs::copy_file(kDataDir + "/cube.obj", scratch / "robots2" / "cube.obj");
+  // robots2/cube.obj is not inside robots/ although the strings share a prefix.
+  EXPECT_THAT(resolveError("../robots2/cube.obj", (scratch / "robots").string()),
+              HasSubstr("outside the allowed"));
+  // A symbolic link inside the root that points out of it is refused.
+  std::error_code ec;
+  fs::create_symlink(scratch / "robots2" / "cube.obj", scratch / "robots" / "link.obj", ec);
+  if (!ec) {
+    EXPECT_THAT(resolveError("link.obj", (scratch / "robots").string()),
+                HasSubstr("outside the allowed"));
+  }
+  fs::remove_all(scratch);
+}
+
+TEST(ResourceUri, OtherErrors) {
+  EXPECT_THAT(resolveError("http://example.com/cube.obj", kDataDir),
+              HasSubstr("unsupported scheme 'http'"));
+  EXPECT_THAT(resolveError("missing.stl", kDataDir), HasSubstr("mesh file not found"));
+  EXPECT_THAT(resolveError("packages", kDataDir), HasSubstr("not a regular file"));
+  EXPECT_THAT(resolveError("cube.obj", ""), HasSubstr("no base directory"));
+  EXPECT_THAT(resolveError("", kDataDir), HasSubstr("empty"));
+}
+
+// ----------------------------------------------------------------------------------------------
+// Links, frames and joints off the chain
+
+std::string robot(const std::string& body) { return "<robot name=\"t\">\n" + body + "</robot>\n"; }
+
+/// base -j1 (revolute z)-> l1 -tool_joint-> tool; off the chain: l1 -f1 (prismatic y, 0..0.04)->
+/// finger_a, l1 -f2 (mimic f1, -1, 0.01)-> finger_b, base -follow (mimic j1, 2, 0.1)->
+/// follower -plate_joint-> plate, and above nothing (base is the root).
+std::string branchedRobot(const std::string& finger_geometry = "<box size=\"0.01 0.02 0.03\"/>") {
+  return robot(R"(
+  <link name="base"><collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
+  <link name="l1"><collision><origin xyz="0 0 0.2"/><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision></link>
+  <link name="tool"/>
+  <link name="finger_a"><collision><origin xyz="0 0.01 0"/><geometry>)" +
+               finger_geometry + R"(</geometry></collision></link>
+  <link name="finger_b"><collision><geometry><box size="0.01 0.02 0.03"/></geometry></collision></link>
+  <link name="follower"/>
+  <link name="plate"><collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><origin xyz="0 0 0.1"/><parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="tool_joint" type="fixed"><origin xyz="0 0 0.4"/><parent link="l1"/><child link="tool"/></joint>
+  <joint name="f1" type="prismatic"><origin xyz="0 0 0.4"/><parent link="l1"/><child link="finger_a"/>
+    <axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="1" velocity="1"/></joint>
+  <joint name="f2" type="prismatic"><origin xyz="0 0 0.4"/><parent link="l1"/><child link="finger_b"/>
+    <axis xyz="0 1 0"/><limit lower="-0.04" upper="0.04" effort="1" velocity="1"/>
+    <mimic joint="f1" multiplier="-1" offset="0.01"/></joint>
+  <joint name="follow" type="revolute"><origin xyz="0.3 0 0"/><parent link="base"/><child link="follower"/>
+    <axis xyz="1 0 0"/><limit lower="-5" upper="5" effort="1" velocity="1"/>
+    <mimic joint="j1" multiplier="2" offset="0.1"/></joint>
+  <joint name="plate_joint" type="fixed"><origin xyz="0 0 0.05" rpy="0 0 1.5707963267948966"/><parent link="follower"/><child link="plate"/></joint>
+)");
+}
+
+KinematicModel branchedModel() {
+  UrdfChain chain;
+  chain.tip_link = "tool";
+  return loadUrdfModelFromString(branchedRobot(), chain, kSource);
+}
+
+const LinkGeometry& linkOf(const RobotGeometry& g, const std::string& name) {
+  for (const LinkGeometry& l : g.links) {
+    if (l.link == name) return l;
+  }
+  throw std::runtime_error("no link " + name);
+}
+
+TEST(UrdfGeometry, LinksFramesAndBranches) {
+  const KinematicModel model = branchedModel();
+  const RobotGeometry g = loadUrdfGeometryFromString(branchedRobot(), model, {}, kSource, kDataDir);
+  EXPECT_EQ(g.robot, "t");
+  ASSERT_EQ(g.links.size(), 7u);
+  EXPECT_EQ(g.links.front().link, "base");  // parents before children
+  EXPECT_EQ(linkOf(g, "l1").frame, model.frameIndex("l1"));
+  EXPECT_TRUE(linkOf(g, "l1").branch.empty());
+  EXPECT_EQ(linkOf(g, "l1").parent_link, "base");
+  EXPECT_TRUE(linkOf(g, "tool").elements.empty());
+
+  // The unmimicked finger joint stands at 0 (its lower limit), its mimic at -1 * 0 + 0.01.
+  const LinkGeometry& a = linkOf(g, "finger_a");
+  ASSERT_EQ(a.branch.size(), 1u);
+  EXPECT_EQ(a.frame, model.frameIndex("l1"));
+  EXPECT_EQ(a.branch[0].actuator, -1);
+  EXPECT_DOUBLE_EQ(a.branch[0].value, 0.0);
+  const LinkGeometry& b = linkOf(g, "finger_b");
+  ASSERT_EQ(b.branch.size(), 1u);
+  EXPECT_EQ(b.branch[0].actuator, -1);
+  EXPECT_DOUBLE_EQ(b.branch[0].value, 0.01);
+
+  // The follower is driven by j1 through its mimic: theta = 2 q + 0.1; the plate is rigidly
+  // attached below it.
+  const LinkGeometry& plate = linkOf(g, "plate");
+  EXPECT_EQ(plate.frame, 0);  // the base frame
+  ASSERT_EQ(plate.branch.size(), 1u);
+  EXPECT_EQ(plate.branch[0].actuator, 0);
+  EXPECT_DOUBLE_EQ(plate.branch[0].multiplier, 2.0);
+  EXPECT_DOUBLE_EQ(plate.branch[0].offset, 0.1);
+  ASSERT_EQ(plate.elements.size(), 1u);
+  EXPECT_EQ(plate.elements[0].shape.type, ShapeType::kSphere);
+  EXPECT_DOUBLE_EQ(plate.elements[0].shape.radius, 0.03);
+}
+
+TEST(UrdfGeometry, PlacementsFollowTheChainAndTheMimics) {
+  const KinematicModel model = branchedModel();
+  const CollisionModel collision = buildCollisionModel(
+      model, loadUrdfGeometryFromString(branchedRobot(), model, {}, kSource, kDataDir));
+  KinematicData data(model);
+  const double q = 0.7;
+  forwardKinematics(model, data, VectorXd::Constant(1, q));
+  // plate = base * T(0.3, 0, 0) Rx(2q + 0.1) * T(0, 0, 0.05) Rz(pi/2); its sphere 0.1 along x.
+  const Isometry3d X_plate = linkPlacement(collision, data, collision.linkIndex("plate"));
+  Isometry3d expected = Isometry3d::Identity();
+  expected.translate(Vector3d(0.3, 0, 0));
+  expected.rotate(Eigen::AngleAxisd(2 * q + 0.1, Vector3d::UnitX()));
+  expected.translate(Vector3d(0, 0, 0.05));
+  expected.rotate(Eigen::AngleAxisd(1.5707963267948966, Vector3d::UnitZ()));
+  EXPECT_TRUE(X_plate.isApprox(expected, 1e-12)) << X_plate.matrix();
+  int sphere = -1;
+  for (size_t i = 0; i < collision.shapes().size(); ++i) {
+    if (collision.shapes()[i].link == collision.linkIndex("plate")) sphere = static_cast<int>(i);
+  }
+  ASSERT_GE(sphere, 0);
+  EXPECT_TRUE(shapePlacement(collision, data, sphere)
+                  .translation()
+                  .isApprox(expected * Vector3d(0.1, 0, 0), 1e-12));
+  // finger_a = base * T(0,0,0.1) Rz(q) * T(0,0,0.4) * (prismatic y at 0).
+  const Isometry3d X_a = linkPlacement(collision, data, collision.linkIndex("finger_a"));
+  EXPECT_TRUE(X_a.translation().isApprox(Vector3d(0, 0, 0.5), 1e-12));
+  EXPECT_TRUE(
+      X_a.linear().isApprox(Eigen::AngleAxisd(q, Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
+  // Adjacency: fingers and plate hang below their parents with geometry.
+  EXPECT_EQ(collision.link(collision.linkIndex("finger_a")).parent, collision.linkIndex("l1"));
+  EXPECT_EQ(collision.link(collision.linkIndex("plate")).parent, collision.linkIndex("base"));
+  EXPECT_TRUE(collision.link(collision.linkIndex("plate")).driven_branch);
+  EXPECT_FALSE(collision.link(collision.linkIndex("finger_a")).driven_branch);
+}
+
+TEST(UrdfGeometry, JointValuesSetTheBranches) {
+  const KinematicModel model = branchedModel();
+  UrdfGeometryOptions options;
+  options.joint_values["f1"] = 0.03;
+  const RobotGeometry g =
+      loadUrdfGeometryFromString(branchedRobot(), model, options, kSource, kDataDir);
+  EXPECT_DOUBLE_EQ(linkOf(g, "finger_a").branch[0].value, 0.03);
+  EXPECT_DOUBLE_EQ(linkOf(g, "finger_b").branch[0].value, -0.03 + 0.01);
+
+  for (const auto& [joint, value, message] :
+       {std::tuple<std::string, double, std::string>{"nope", 0.0, "no such joint"},
+        {"j1", 0.0, "on the chain"},
+        {"f2", 0.0, "mimics 'f1'"},
+        {"plate_joint", 0.0, "does not move"},
+        {"f1", 0.05, "outside the joint's limits"}}) {
+    UrdfGeometryOptions bad;
+    bad.joint_values[joint] = value;
+    const auto e = errorOf(
+        [&] { loadUrdfGeometryFromString(branchedRobot(), model, bad, kSource, kDataDir); });
+    ASSERT_TRUE(e) << joint;
+    EXPECT_EQ(e->file(), kSource);
+    EXPECT_THAT(e->element(), HasSubstr(joint));
+    EXPECT_THAT(e->what(), HasSubstr(message));
+  }
+}
+
+TEST(UrdfGeometry, LinksAboveTheBaseAreLeftOut) {
+  const std::string xml = robot(R"(
+  <link name="world"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <link name="l0"/><link name="l1"/><link name="tool"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
+  <joint name="a" type="fixed"><parent link="world"/><child link="l0"/></joint>
+  <joint name="b" type="fixed"><parent link="l0"/><child link="l1"/></joint>
+  <joint name="c" type="revolute"><parent link="l1"/><child link="tool"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+)");
+  UrdfChain chain;
+  chain.base_link = "l1";
+  chain.tip_link = "tool";
+  const KinematicModel model = loadUrdfModelFromString(xml, chain, kSource);
+  const RobotGeometry g = loadUrdfGeometryFromString(xml, model, {}, kSource, kDataDir);
+  ASSERT_EQ(g.links.size(), 2u);
+  EXPECT_EQ(g.links[0].link, "l1");
+  EXPECT_EQ(g.links[1].link, "tool");
+}
+
+// ----------------------------------------------------------------------------------------------
+// Bad input names the link, the element and the file
+
+/// The Error loading the branched robot with finger_a's geometry replaced throws.
+Error fingerError(const std::string& geometry, const UrdfGeometryOptions& options = {}) {
+  const KinematicModel model = branchedModel();
+  const auto e = errorOf([&] {
+    loadUrdfGeometryFromString(branchedRobot(geometry), model, options, kSource, kDataDir);
+  });
+  if (!e) throw std::runtime_error("no error for " + geometry);
+  return *e;
+}
+
+TEST(UrdfGeometryErrors, UnsupportedGeometry) {
+  const Error e = fingerError("<capsule radius=\"0.1\" length=\"0.2\"/>");
+  EXPECT_EQ(e.file(), kSource);
+  EXPECT_EQ(e.element(), "link 'finger_a', <collision> number 1");
+  EXPECT_THAT(e.what(), HasSubstr("unsupported geometry <capsule>"));
+  EXPECT_THAT(e.hint(), HasSubstr("box, cylinder, sphere and mesh"));
+}
+
+TEST(UrdfGeometryErrors, MeshWithoutFilename) {
+  const Error e = fingerError("<mesh/>");
+  EXPECT_THAT(e.element(), HasSubstr("link 'finger_a'"));
+  EXPECT_THAT(e.what(), HasSubstr("no filename"));
+}
+
+TEST(UrdfGeometryErrors, MissingMeshFile) {
+  const Error e = fingerError("<mesh filename=\"meshes/missing.stl\"/>");
+  EXPECT_EQ(e.file(), kSource);
+  EXPECT_THAT(e.element(), HasSubstr("link 'finger_a'"));
+  EXPECT_THAT(e.element(), HasSubstr("meshes/missing.stl"));
+  EXPECT_THAT(e.what(), HasSubstr("mesh file not found"));
+}
+
+TEST(UrdfGeometryErrors, NonPositiveSizesAndScales) {
+  EXPECT_THAT(fingerError("<box size=\"0.1 0 0.1\"/>").what(), HasSubstr("box size y 0"));
+  EXPECT_THAT(fingerError("<sphere radius=\"-1\"/>").what(), HasSubstr("sphere radius -1"));
+  EXPECT_THAT(fingerError("<cylinder radius=\"0.1\" length=\"0\"/>").what(),
+              HasSubstr("cylinder length 0"));
+  for (const char* scale : {"0 1 1", "1 -1 1", "1 1 -0.001"}) {
+    const Error e =
+        fingerError("<mesh filename=\"cube.obj\" scale=\"" + std::string(scale) + "\"/>");
+    EXPECT_THAT(e.what(), HasSubstr("mesh scale")) << scale;
+    EXPECT_THAT(e.what(), HasSubstr("not positive")) << scale;
+    EXPECT_THAT(e.element(), HasSubstr("link 'finger_a'")) << scale;
+  }
+}
+
+TEST(UrdfGeometryErrors, UnreadableMeshesNameTheLinkAndTheUrdf) {
+  const KinematicModel model = branchedModel();
+  for (const auto& [file, message] :
+       {std::pair<std::string, std::string>{"corrupt.stl", "cannot read the mesh"},
+        {"corrupt.dae", "malformed XML"},
+        {"empty.stl", "empty (0 bytes)"},
+        {"zero_facets.stl", "no facets"},
+        {"lines_only.obj", "cannot read the mesh"}}) {
+    const RobotGeometry geometry = loadUrdfGeometryFromString(
+        branchedRobot("<mesh filename=\"" + file + "\"/>"), model, {}, kSource, kDataDir);
+    const auto e = errorOf([&] { buildCollisionModel(model, geometry); });
+    ASSERT_TRUE(e) << file;
+    EXPECT_EQ(e->file(), kSource) << file;
+    EXPECT_EQ(e->element(),
+              "link 'finger_a', <collision> number 1 <mesh filename=\"" + file + "\">");
+    EXPECT_THAT(e->what(), HasSubstr(message)) << file;
+    EXPECT_THAT(e->what(), HasSubstr(file)) << file;  // the resolved path
+  }
+}
+
+TEST(UrdfGeometryErrors, MeshOutsideTheRoots) {
+  const Error e = fingerError("<mesh filename=\"../../../CMakeLists.txt\"/>");
+  EXPECT_THAT(e.what(), HasSubstr("outside the allowed directories"));
+  EXPECT_THAT(e.element(), HasSubstr("link 'finger_a'"));
+}
+
+TEST(UrdfGeometryErrors, VisualElementsThatUrdfdomDrops) {
+  // A bad <visual> makes urdfdom skip the link's <collision> elements: reported, not ignored.
+  const std::string xml = robot(R"(
+  <link name="base"><visual><geometry><capsule radius="1" length="1"/></geometry></visual>
+    <collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <link name="tool"/>
+  <joint name="j" type="revolute"><parent link="base"/><child link="tool"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+)");
+  const KinematicModel model = loadUrdfModelFromString(xml, {}, kSource);
+  const auto e = errorOf([&] { loadUrdfGeometryFromString(xml, model, {}, kSource, kDataDir); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->element(), "link 'base', <visual> number 1");
+  EXPECT_THAT(e->what(), HasSubstr("dropped the link's <collision> elements"));
+}
+
+TEST(UrdfGeometryErrors, ModelOfAnotherUrdf) {
+  UrdfChain chain;
+  chain.tip_link = "tool";
+  const KinematicModel other = loadUrdfModelFromString(
+      robot(R"(<link name="base"/><link name="other_link"/><link name="tool"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="other_link"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="fixed"><parent link="other_link"/><child link="tool"/></joint>)"),
+      chain, "other.urdf");
+  const auto e =
+      errorOf([&] { loadUrdfGeometryFromString(branchedRobot(), other, {}, kSource, kDataDir); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->element(), "link 'other_link'");
+  EXPECT_THAT(e->what(), HasSubstr("not a link of robot 't'"));
+}
+
+TEST(UrdfGeometryErrors, MalformedUrdfIsDiagnosedByTheLoader) {
+  const KinematicModel model = branchedModel();
+  const auto e = errorOf(
+      [&] { loadUrdfGeometryFromString("<robot name=\"t\"><link", model, {}, kSource, kDataDir); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->file(), kSource);
+  EXPECT_THAT(e->what(), HasSubstr("XML"));
+  const auto missing = errorOf([&] { loadUrdfGeometry(kDataDir + "/nope.urdf", model); });
+  ASSERT_TRUE(missing);
+  EXPECT_THAT(missing->what(), HasSubstr("cannot open"));
+}
+
+}  // namespace
+}  // namespace cyclik
