@@ -322,18 +322,8 @@ AllowedCollisionMatrix parseAllowedCollisionMatrix(const std::string& text,
 
 AllowedCollisionMatrix loadAllowedCollisionMatrix(const std::string& path,
                                                   const CollisionModel& model) {
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw Error(path, {},
-                "cannot open the file" +
-                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path, {}, "cannot read the file");
-  return parseAllowedCollisionMatrix(text.str(), model, path);
+  const std::string text = readTextFile(path);
+  return parseAllowedCollisionMatrix(text, model, path);
 }
 
 }  // namespace cyclik

@@ -305,23 +305,6 @@ class SceneReader {
   const std::string& base_dir_;
 };
 
-std::string readFile(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw Error(path, {}, "cannot open the file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw Error(path, {},
-                "cannot open the file" +
-                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path, {}, "cannot read the file");
-  return text.str();
-}
-
 std::string vectorJson(const double* v, int n) {
   std::string out = "[";
   for (int k = 0; k < n; ++k) {
@@ -340,7 +323,7 @@ CollisionWorld parseScene(const std::string& text, const SceneOptions& options,
 }
 
 CollisionWorld loadScene(const std::string& path, const SceneOptions& options) {
-  const std::string text = readFile(path);
+  const std::string text = readTextFile(path);
   std::error_code ec;
   const fs::path absolute = fs::absolute(path, ec);
   return parseScene(text, options, path, absolute.parent_path().string());

@@ -1,5 +1,10 @@
 #include "cyclik/kinematics/error.hpp"
 
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
 #include <utility>
 
 namespace cyclik {
@@ -23,6 +28,25 @@ Error::Error(std::string file, std::string element, std::string message, std::st
       element_(std::move(element)),
       message_(std::move(message)),
       hint_(std::move(hint)) {}
+
+std::string readTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(path, {}, "cannot open the file: it is a directory");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw Error(path, {},
+                "cannot open the file" +
+                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(path, {}, "cannot read the file");
+  return text.str();
+}
 
 Error Error::withFile(std::string file) const {
   return Error(std::move(file), element_, message_, hint_);

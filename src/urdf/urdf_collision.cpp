@@ -22,6 +22,7 @@
 
 #include "cyclik/kinematics/error.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
+#include "urdfdom_log.hpp"
 
 namespace cyclik {
 
@@ -202,58 +203,8 @@ std::string resolveResourceUri(const std::string& uri, const std::string& base_d
 namespace {
 
 // ----------------------------------------------------------------------------------------------
-// urdfdom's console_bridge messages (the same scheme as urdf_loader.cpp: collected while parsing
-// instead of printed; everything else is forwarded to the previous handler)
-
-class ConsoleCapture final : public console_bridge::OutputHandler {
- public:
-  static ConsoleCapture& instance() {
-    static ConsoleCapture* const capture = new ConsoleCapture();  // never destroyed
-    return *capture;
-  }
-
-  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
-           int line) override {
-    if (capturing_.load() && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
-      std::lock_guard<std::mutex> lock(text_mutex_);
-      if (!text_.empty()) text_ += "; ";
-      text_ += text;
-    } else if (console_bridge::OutputHandler* forward = forward_.load()) {
-      forward->log(text, level, filename, line);
-    }
-  }
-
-  urdf::ModelInterfaceSharedPtr parse(const std::string& xml, std::string& messages) {
-    std::lock_guard<std::mutex> lock(parse_mutex_);
-    console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
-    if (previous != this) forward_ = previous;
-    {
-      std::lock_guard<std::mutex> text_lock(text_mutex_);
-      text_.clear();
-    }
-    capturing_ = true;
-    console_bridge::useOutputHandler(this);
-    urdf::ModelInterfaceSharedPtr model;
-    try {
-      model = urdf::parseURDF(xml);
-    } catch (...) {
-      model.reset();
-    }
-    console_bridge::useOutputHandler(previous == this ? forward_.load() : previous);
-    capturing_ = false;
-    std::lock_guard<std::mutex> text_lock(text_mutex_);
-    messages = text_;
-    return model;
-  }
-
- private:
-  ConsoleCapture() = default;
-  std::mutex parse_mutex_;
-  std::mutex text_mutex_;
-  std::atomic<bool> capturing_{false};
-  std::atomic<console_bridge::OutputHandler*> forward_{nullptr};
-  std::string text_;
-};
+// urdfdom's console_bridge messages: internal::UrdfdomLog (urdfdom_log.hpp), shared with the
+// model loader.
 
 // ----------------------------------------------------------------------------------------------
 // Geometry elements
@@ -657,7 +608,7 @@ RobotGeometry loadUrdfGeometryFromString(const std::string& xml, const Kinematic
   doc.Parse(xml.c_str());
   std::string messages;
   const urdf::ModelInterfaceSharedPtr urdf =
-      doc.Error() ? nullptr : ConsoleCapture::instance().parse(xml, messages);
+      doc.Error() ? nullptr : internal::UrdfdomLog::instance().parse(xml, messages);
   if (!urdf) {
     // The URDF loader's diagnosis names the element; it throws for every document urdfdom
     // rejects.
@@ -675,22 +626,10 @@ RobotGeometry loadUrdfGeometryFromString(const std::string& xml, const Kinematic
 
 RobotGeometry loadUrdfGeometry(const std::string& path, const KinematicModel& model,
                                const UrdfGeometryOptions& options) {
+  const std::string text = readTextFile(path);
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw Error(path, {}, "cannot open the file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw Error(path, {},
-                "cannot open the file" +
-                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path, {}, "cannot read the file");
   const fs::path absolute = fs::absolute(path, ec);
-  return loadUrdfGeometryFromString(text.str(), model, options, path,
-                                    absolute.parent_path().string());
+  return loadUrdfGeometryFromString(text, model, options, path, absolute.parent_path().string());
 }
 
 }  // namespace cyclik

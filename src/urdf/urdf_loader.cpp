@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "cyclik/kinematics/error.hpp"
+#include "urdfdom_log.hpp"
 
 namespace cyclik {
 namespace {
@@ -76,72 +77,6 @@ const char* jointTypeName(int type) {
 
 const char* const kJointTypesHint =
     "URDF joint types are revolute, continuous, prismatic, fixed, floating and planar";
-
-// ----------------------------------------------------------------------------------------------
-// urdfdom's console_bridge messages
-
-/// A console_bridge output handler that collects urdfdom's error messages while cyclik parses
-/// (they become the hint of a cyclik::Error instead of being printed) and forwards everything
-/// else to the handler that was active before. It is never destroyed, so console_bridge's
-/// "previous handler" pointer never dangles.
-class UrdfdomLog final : public console_bridge::OutputHandler {
- public:
-  static UrdfdomLog& instance() {
-    static UrdfdomLog* const log = new UrdfdomLog();
-    return *log;
-  }
-
-  /// Called by console_bridge with its own lock held.
-  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
-           int line) override {
-    if (capturing_.load() && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
-      std::lock_guard<std::mutex> lock(text_mutex_);
-      if (!text_.empty()) text_ += "; ";
-      text_ += text;
-    } else if (console_bridge::OutputHandler* forward = forward_.load()) {
-      forward->log(text, level, filename, line);
-    }
-  }
-
-  /// urdf::parseURDF(xml), its error messages into `messages`. Serialized: console_bridge's
-  /// handler is process-wide.
-  urdf::ModelInterfaceSharedPtr parse(const std::string& xml, std::string& messages) {
-    std::lock_guard<std::mutex> lock(parse_mutex_);
-    console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
-    if (previous != this) forward_ = previous;
-    {
-      std::lock_guard<std::mutex> text_lock(text_mutex_);
-      text_.clear();
-    }
-    capturing_ = true;
-    console_bridge::useOutputHandler(this);
-    struct Restore {
-      UrdfdomLog& log;
-      console_bridge::OutputHandler* previous;
-      ~Restore() {
-        console_bridge::useOutputHandler(previous == &log ? log.forward_.load() : previous);
-        log.capturing_ = false;
-      }
-    };
-    urdf::ModelInterfaceSharedPtr model;
-    {
-      Restore restore{*this, previous};
-      model = urdf::parseURDF(xml);
-    }
-    std::lock_guard<std::mutex> text_lock(text_mutex_);
-    messages = text_;
-    return model;
-  }
-
- private:
-  UrdfdomLog() = default;
-
-  std::mutex parse_mutex_;
-  std::mutex text_mutex_;
-  std::atomic<bool> capturing_{false};
-  std::atomic<console_bridge::OutputHandler*> forward_{nullptr};
-  std::string text_;
-};
 
 // ----------------------------------------------------------------------------------------------
 // Diagnosis of a URDF that urdfdom rejected, on the TinyXML document
@@ -594,7 +529,8 @@ KinematicModel loadUrdfModelFromString(const std::string& xml, const UrdfChain& 
   }
 
   std::string urdfdom_messages;
-  const urdf::ModelInterfaceSharedPtr urdf = UrdfdomLog::instance().parse(xml, urdfdom_messages);
+  const urdf::ModelInterfaceSharedPtr urdf =
+      internal::UrdfdomLog::instance().parse(xml, urdfdom_messages);
   if (!urdf) diagnoseRejectedUrdf(doc, source_name, urdfdom_messages);
   if (!urdfdom_messages.empty()) {
     // urdfdom logs some errors and loads the model anyway (a <link> without a name, a collision
@@ -612,22 +548,8 @@ KinematicModel loadUrdfModelFromString(const std::string& xml, const UrdfChain& 
 }
 
 KinematicModel loadUrdfModel(const std::string& path, const UrdfChain& chain) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw Error(path, {}, "cannot open the file: it is a directory");
-  }
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw Error(path, {},
-                "cannot open the file" +
-                    (error != 0 ? ": " + std::generic_category().message(error) : std::string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path, {}, "cannot read the file");
-  return loadUrdfModelFromString(text.str(), chain, path);
+  const std::string text = readTextFile(path);
+  return loadUrdfModelFromString(text, chain, path);
 }
 
 }  // namespace cyclik

@@ -27,4 +27,8 @@ class Error : public std::runtime_error {
   std::string hint_;
 };
 
+/// The whole content of a file, for the loaders of URDFs, scene and matrix files.
+/// @throws cyclik::Error naming the file if it is missing, a directory, or cannot be read.
+std::string readTextFile(const std::string& path);
+
 }  // namespace cyclik
