@@ -5,7 +5,7 @@
 // of the joint ranges and, separately, a random seed; times include failures.
 //
 //   ik_compare [--samples N] [--timeout S] [--seed S] [--robots NAME,...] [--scaling]
-//              [--shared DIR] [--models DIR] [--out FILE]
+//              [--solvers cyclik,lma,nr_jl] [--shared DIR] [--models DIR] [--out FILE]
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -159,12 +159,18 @@ std::string rowText(const Row& r) {
 }
 
 /// Every solver on the robot's problems for one seeding policy.
+/// Which solvers run (--solvers).
+struct Solvers {
+  bool cyclik = true, lma = true, nr_jl = true;
+};
+
 std::vector<Row> compare(const Robot& robot, const std::vector<Problem>& problems,
-                         const std::string& seeding, double timeout, unsigned long seed) {
+                         const std::string& seeding, double timeout, unsigned long seed,
+                         const Solvers& solvers) {
   const KinematicModel& model = robot.model;
   const Vector6d tolerance = Vector6d::Constant(1e-5);
   std::vector<Row> rows;
-  {
+  if (solvers.cyclik) {
     KinematicData data(model);
     SolverWorkspace workspace(model);
     IkResult result;
@@ -212,7 +218,7 @@ std::vector<Row> compare(const Robot& robot, const std::vector<Problem>& problem
           randomConfiguration(model, rng, start);
         }
       };
-  {
+  if (solvers.lma) {
     Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
     KDL::ChainIkSolverPos_LMA lma(*chain, L, 1e-5, 500, 1e-15);
     Stats s = measure(model, problems, tolerance, [&](const Problem& p, VectorXd& q) {
@@ -222,7 +228,7 @@ std::vector<Row> compare(const Robot& robot, const std::vector<Problem>& problem
     });
     rows.push_back({robot.name, seeding, "KDL LMA + restarts", model.nq(), s, problems.size()});
   }
-  {
+  if (solvers.nr_jl) {
     KDL::ChainFkSolverPos_recursive fk(*chain);
     KDL::ChainIkSolverVel_pinv vel(*chain);
     KDL::ChainIkSolverPos_NR_JL nr(*chain, q_min, q_max, fk, vel, 100, 1e-5);
@@ -271,7 +277,8 @@ KinematicModel generatedChain(int n) {
 [[noreturn]] void fail(const std::string& message) {
   std::fprintf(stderr,
                "error: %s\nusage: ik_compare [--samples N] [--timeout S] [--seed S] "
-               "[--robots NAME,...] [--scaling] [--shared DIR] [--models DIR] [--out FILE]\n",
+               "[--robots NAME,...] [--scaling] [--solvers cyclik,lma,nr_jl] [--shared DIR] "
+               "[--models DIR] [--out FILE]\n",
                message.c_str());
   std::exit(2);
 }
@@ -285,6 +292,7 @@ int main(int argc, char** argv) {
   bool scaling = false;
   std::string shared = CYCLIK_SHARED_ROBOTS_DIR, models = CYCLIK_MODELS_DIR, out;
   std::vector<std::string> only;
+  Solvers solvers;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--scaling") {
@@ -305,6 +313,16 @@ int main(int argc, char** argv) {
       std::stringstream in(value);
       std::string name;
       while (std::getline(in, name, ',')) only.push_back(name);
+    } else if (flag == "--solvers") {
+      solvers = Solvers{false, false, false};
+      std::stringstream in(value);
+      std::string name;
+      while (std::getline(in, name, ',')) {
+        if (name == "cyclik") solvers.cyclik = true;
+        else if (name == "lma") solvers.lma = true;
+        else if (name == "nr_jl") solvers.nr_jl = true;
+        else fail("unknown solver '" + name + "' in --solvers (cyclik, lma, nr_jl)");
+      }
     } else if (flag == "--shared") {
       shared = value;
     } else if (flag == "--models") {
@@ -358,7 +376,7 @@ int main(int argc, char** argv) {
     for (bool mid : {true, false}) {
       if (scaling && !mid) continue;
       const auto p = problems(robot.model, samples, seed, mid);
-      for (const Row& row : compare(robot, p, mid ? "mid-range" : "random", timeout, seed)) {
+      for (const Row& row : compare(robot, p, mid ? "mid-range" : "random", timeout, seed, solvers)) {
         if (scaling && row.solver == "KDL NR_JL + restarts") continue;
         lines.push_back(rowText(row));
         std::printf("%s\n", lines.back().c_str());

@@ -144,10 +144,8 @@ struct IkInternals {
     const Vector3d p_BE = data.X_BE.translation();
     for (int j : model.variables()[static_cast<size_t>(i)].actuators) {
       const Actuator& a = model.actuators()[static_cast<size_t>(j)];
-      const Isometry3d& X_BM = data.X_BM[static_cast<size_t>(j)];
-      const Twist S = motionTwist(a.motion, data.theta[j]);
-      const Vector3d w = X_BM.linear() * S.head<3>();
-      const Vector3d v = X_BM.linear() * S.tail<3>() + w.cross(p_BE - X_BM.translation());
+      Vector3d w, v;
+      internal::twistAt(a, data.X_BM[static_cast<size_t>(j)], data.theta[j], p_BE, w, v);
       col.head<3>() += a.multiplier * w;
       col.tail<3>() += (a.multiplier * kappa) * v;
     }

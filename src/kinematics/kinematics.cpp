@@ -65,10 +65,8 @@ void computeFrameJacobian(const KinematicModel& model, const KinematicData& data
   const Vector3d p_BF = framePlacement(model, data, frame).translation();
   for (int j = 0; j <= last; ++j) {
     const Actuator& a = model.actuators()[static_cast<size_t>(j)];
-    const Isometry3d& X_BM = data.X_BM[static_cast<size_t>(j)];
-    const Twist S = motionTwist(a.motion, data.theta[j]);
-    const Vector3d w = X_BM.linear() * S.head<3>();
-    const Vector3d v = X_BM.linear() * S.tail<3>() + w.cross(p_BF - X_BM.translation());
+    Vector3d w, v;
+    internal::twistAt(a, data.X_BM[static_cast<size_t>(j)], data.theta[j], p_BF, w, v);
     J.col(a.variable).head<3>() += a.multiplier * w;
     J.col(a.variable).tail<3>() += a.multiplier * v;
   }
@@ -104,7 +102,11 @@ Vector3d rotationVector(const Matrix3d& R) {
 
 Vector6d poseError(const Isometry3d& X_BE, const Isometry3d& X_BG, double kappa) {
   Vector6d dx;
-  dx.head<3>() = rotationVector(X_BG.linear() * X_BE.linear().transpose());
+  const Matrix3d R_BG = X_BG.linear();  // fixed-size copies: the product is unrolled
+  const Matrix3d R_BE = X_BE.linear();
+  Matrix3d R;
+  R.noalias() = R_BG * R_BE.transpose();
+  dx.head<3>() = rotationVector(R);
   dx.tail<3>() = kappa * (X_BG.translation() - X_BE.translation());
   return dx;
 }

@@ -64,6 +64,7 @@ double configurationDistance(const KinematicModel& model, const Eigen::Ref<const
 
 SolverWorkspace::SolverWorkspace(const KinematicModel& model)
     : ik_(model),
+      trial_(model),
       q_(VectorXd::Zero(model.nq())),
       q_trial_(VectorXd::Zero(model.nq())),
       dq_(VectorXd::Zero(model.nq())),
@@ -82,38 +83,47 @@ struct SolverInternals {
   const SolveOptions& options;
   Vector6d weights = target.effectiveWeights();
 
-  /// The weighted goal-frame residual at data.X_BE, and the unweighted error `e`.
-  Vector6d residual(Vector6d& e) const {
-    e = goalFrameError(data.X_BE, target);
+  /// The weighted goal-frame residual at X_BE, and the unweighted error `e`.
+  Vector6d residual(const Isometry3d& X_BE, Vector6d& e) const {
+    e = goalFrameError(X_BE, target);
     return e.cwiseProduct(weights);
   }
 
   /// Damped least squares from ws.q_ (Levenberg-Marquardt on the 6 x 6 system
   /// (J J^T + lambda I) y = r, dq = J^T y, so that the cost per iteration is linear in n),
   /// each step clamped into the limits. Leaves data at ws.q_; true if within tolerance.
+  /// @pre data holds the forward kinematics of ws.q_.
   bool localPhase(int& iterations) {
-    forwardKinematics(model, data, ws.q_);
+    KinematicData& trial = ws.trial_;
     Vector6d e;
-    Vector6d r = residual(e);
+    Vector6d r = residual(data.X_BE, e);
     double cost = r.squaredNorm();
     double lambda = 1e-4;
-    const Matrix3d& R_BG = target.X_BG.linear();
+    const Matrix3d R_GB = target.X_BG.linear().transpose();
+    const int n = model.nq();
     for (int it = 0; it < options.local_iterations; ++it) {
       if (toleranceRatio(e, options.tolerance) <= 1.0) return true;
       ++iterations;
       computeTipJacobian(model, data);
-      ws.J_.topRows<3>().noalias() = R_BG.transpose() * data.J.topRows<3>();
-      ws.J_.bottomRows<3>().noalias() = R_BG.transpose() * data.J.bottomRows<3>();
-      for (int k = 0; k < 6; ++k) ws.J_.row(k) *= weights[k];
+      for (int i = 0; i < n; ++i) {
+        const Vector3d w = R_GB * data.J.col(i).head<3>();
+        const Vector3d v = R_GB * data.J.col(i).tail<3>();
+        ws.J_.col(i).head<3>() = w.cwiseProduct(weights.head<3>());
+        ws.J_.col(i).tail<3>() = v.cwiseProduct(weights.tail<3>());
+      }
       // Joints that the step would push through a limit are held there and the step is
       // solved again without them (an active set), so a limit does not stall the descent.
       for (int pass = 0; pass < 3; ++pass) {
-        Matrix6d A = ws.J_ * ws.J_.transpose();
+        Matrix6d A = Matrix6d::Zero();
+        for (int i = 0; i < n; ++i) {  // J J^T as rank-one updates: fixed-size, unrolled
+          const Vector6d c = ws.J_.col(i);
+          A.noalias() += c * c.transpose();
+        }
         A.diagonal().array() += lambda;
         const Vector6d y = A.llt().solve(r);  // A is positive definite: lambda > 0
-        ws.dq_.noalias() = ws.J_.transpose() * y;
+        for (int i = 0; i < n; ++i) ws.dq_[i] = ws.J_.col(i).dot(y);
         bool blocked = false;
-        for (int i = 0; i < model.nq(); ++i) {
+        for (int i = 0; i < n; ++i) {
           const Variable& v = model.variable(i);
           const double next = ws.q_[i] + ws.dq_[i];
           if (v.bounded() && (next > v.limits.upper || next < v.limits.lower) &&
@@ -124,24 +134,26 @@ struct SolverInternals {
         }
         if (!blocked) break;
       }
-      for (int i = 0; i < model.nq(); ++i) {
+      for (int i = 0; i < n; ++i) {
         ws.q_trial_[i] = limitValue(model.variable(i), ws.q_[i] + ws.dq_[i]);
       }
-      forwardKinematics(model, data, ws.q_trial_);
+      forwardKinematics(model, trial, ws.q_trial_);
       Vector6d e_trial;
-      const Vector6d r_trial = residual(e_trial);
+      const Vector6d r_trial = residual(trial.X_BE, e_trial);
       const double cost_trial = r_trial.squaredNorm();
       if (cost_trial < cost) {
         const bool stalled = cost_trial > 0.999 * cost && it > 3;
         ws.q_.swap(ws.q_trial_);
+        data.theta.swap(trial.theta);  // the trial's frames become data's: no copy
+        data.X_BM.swap(trial.X_BM);
+        data.X_BE = trial.X_BE;
         r = r_trial;
         e = e_trial;
         cost = cost_trial;
         lambda = std::max(0.1 * lambda, 1e-12);
         if (stalled && toleranceRatio(e, options.tolerance) > 1.0) return false;  // local minimum
       } else {
-        lambda *= 10.0;
-        forwardKinematics(model, data, ws.q_);
+        lambda *= 10.0;  // data still holds ws.q_
         if (lambda > 1e4) return false;  // no descent: a local minimum or a limit
       }
     }
@@ -170,7 +182,6 @@ struct SolverInternals {
     const auto start = Clock::now();
     const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(options.timeout));
-    ws.rng_.seed(options.seed);
     double best_ratio = std::numeric_limits<double>::infinity();
     result.iterations = 0;
     result.attempts = 0;
@@ -185,33 +196,41 @@ struct SolverInternals {
       if (result.attempts == 0) {
         for (int i = 0; i < model.nq(); ++i) ws.start_[i] = limitValue(model.variable(i), seed[i]);
       } else {
+        if (result.attempts == 1) ws.rng_.seed(options.seed);  // seeded when first needed
         randomConfiguration(model, ws.rng_, ws.start_);
       }
       ++result.attempts;
+      kept_at_data = false;  // the attempt moves data away from any kept configuration
       const bool success = attempt(result.iterations);
-      // The configuration of least weighted error, relative to the tolerances, is kept.
-      const double ratio = toleranceRatio(goalFrameError(data.X_BE, target).cwiseProduct(weights),
-                                          options.tolerance);
       if (success) {
         found = true;
         result.status = IkStatus::kSuccess;
         if (accept(ws.q_)) break;
-      } else if (!found && ratio < best_ratio) {
-        best_ratio = ratio;
-        keep(ws.q_);
+      } else if (!found) {
+        // The configuration of least weighted error, relative to the tolerances, is kept.
+        const double ratio = toleranceRatio(
+            goalFrameError(data.X_BE, target).cwiseProduct(weights), options.tolerance);
+        if (ratio < best_ratio) {
+          best_ratio = ratio;
+          keep(ws.q_);
+        }
       }
     }
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
 
-  /// Keeps q as the configuration the solve returns.
-  void keep(const VectorXd& q) { ws.best_q_ = q; }
+  /// Keeps q, the configuration of the attempt that just ended, as the one the solve returns.
+  void keep(const VectorXd& q) {
+    ws.best_q_ = q;
+    kept_at_data = true;
+  }
+  bool kept_at_data = false;  ///< data holds the kinematics of ws.best_q_
 
-  /// The kept configuration into the result, with its errors.
+  /// The kept configuration into the result, with its errors; data at its kinematics.
   void finish(IkResult& result) {
     if (result.q.size() != model.nq()) result.q.resize(model.nq());
     result.q = ws.best_q_;
-    forwardKinematics(model, data, result.q);
+    if (!kept_at_data) forwardKinematics(model, data, result.q);
     const Vector6d e = goalFrameError(data.X_BE, target);
     result.orientation_error = e.head<3>().norm();
     result.position_error = e.tail<3>().norm();

@@ -162,7 +162,8 @@ bool supportsMethod(const KinematicModel& model, IkMethod method, std::string* w
 /// kappa of the options for this model: options.kappa, or 1 / (sigma W).
 double effectiveKappa(const KinematicModel& model, const IkOptions& options);
 
-/// One IK attempt from q_start. Allocates nothing when result.q already has size nq.
+/// One IK attempt from q_start. Allocates nothing when result.q already has size nq. On return
+/// `data` holds the forward kinematics of result.q.
 /// @throws std::invalid_argument if q_start has the wrong size or is not finite, if the
 /// tolerances, sigma or kappa are not positive, or if the method does not apply to the model
 /// (see supportsMethod()).

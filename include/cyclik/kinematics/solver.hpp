@@ -56,6 +56,7 @@ class SolverWorkspace {
  private:
   friend struct SolverInternals;
   IkWorkspace ik_;
+  KinematicData trial_;  ///< the local phase's trial state, swapped with the caller's on success
   IkResult ccd_;
   VectorXd q_, q_trial_, dq_, best_q_, start_;
   Matrix6Xd J_;
