@@ -22,6 +22,20 @@ double limitValue(const Variable& v, double value) {
   return std::clamp(value, v.limits.lower, v.limits.upper);
 }
 
+/// q_i moved by whole periods into its limits; false if no image of it lies inside them.
+bool wrapIntoLimits(const Variable& v, double& value) {
+  if (!v.bounded()) {
+    value = limitValue(v, value);
+    return true;
+  }
+  if (value >= v.limits.lower && value <= v.limits.upper) return true;
+  if (!(v.period > 0.0) || !std::isfinite(value)) return false;
+  const double image = value + v.period * std::ceil((v.limits.lower - value) / v.period);
+  if (image > v.limits.upper) return false;
+  value = image;  // the smallest image at or above the lower limit
+  return true;
+}
+
 /// max_k |e_k| / tolerance_k over the constrained components: <= 1 means within tolerance.
 double toleranceRatio(const Vector6d& e, const Vector6d& tolerance) {
   double ratio = 0.0;
@@ -82,6 +96,7 @@ struct SolverInternals {
   const IkTarget& target;
   const SolveOptions& options;
   Vector6d weights = target.effectiveWeights();
+  int constrained_axes = static_cast<int>((weights.array() != 0.0).count());
 
   /// The weighted goal-frame residual at X_BE, and the unweighted error `e`.
   Vector6d residual(const Isometry3d& X_BE, Vector6d& e) const {
@@ -90,10 +105,40 @@ struct SolverInternals {
   }
 
   /// Damped least squares from ws.q_ (Levenberg-Marquardt on the 6 x 6 system
-  /// (J J^T + lambda I) y = r, dq = J^T y, so that the cost per iteration is linear in n),
-  /// each step clamped into the limits. Leaves data at ws.q_; true if within tolerance.
+  /// (J J^T + lambda I) y = r, dq = J^T y, so that the cost per iteration is linear in n).
+  /// Leaves ws.q_ inside the limits and data at it; true if within tolerance.
+  ///
+  /// A redundant chain (more variables than constrained axes) has a self-motion along which
+  /// a descent held at a limit can still reach a solution inside the limits, so each step is
+  /// clamped into them (with an active set). A non-redundant chain has isolated solutions: a
+  /// limit only stalls its descent, so it descends freely, and the solution it reaches is
+  /// moved into the limits by whole turns or rejected (as KDL's solvers are used in practice).
   /// @pre data holds the forward kinematics of ws.q_.
   bool localPhase(int& iterations) {
+    if (constrained_axes < model.nq()) return descend(iterations, true);
+    bool ok = descend(iterations, false);
+    bool moved = false;
+    for (int i = 0; i < model.nq(); ++i) {
+      const Variable& v = model.variable(i);
+      const double before = ws.q_[i];
+      if (!wrapIntoLimits(v, ws.q_[i])) {
+        ok = false;
+        ws.q_[i] = limitValue(v, ws.q_[i]);
+      }
+      moved = moved || ws.q_[i] != before;
+    }
+    if (moved) {
+      forwardKinematics(model, data, ws.q_);
+      if (ok) ok = toleranceRatio(residualError(), options.tolerance) <= 1.0;  // the same pose
+    }
+    return ok;
+  }
+
+  /// The unweighted goal-frame error at data.X_BE, zero on free axes.
+  Vector6d residualError() const { return goalFrameError(data.X_BE, target); }
+
+  /// The descent of localPhase(), clamped into the limits or free.
+  bool descend(int& iterations, bool clamped) {
     KinematicData& trial = ws.trial_;
     Vector6d e;
     Vector6d r = residual(data.X_BE, e);
@@ -122,6 +167,7 @@ struct SolverInternals {
         A.diagonal().array() += lambda;
         const Vector6d y = A.llt().solve(r);  // A is positive definite: lambda > 0
         for (int i = 0; i < n; ++i) ws.dq_[i] = ws.J_.col(i).dot(y);
+        if (!clamped) break;
         bool blocked = false;
         for (int i = 0; i < n; ++i) {
           const Variable& v = model.variable(i);
@@ -135,7 +181,9 @@ struct SolverInternals {
         if (!blocked) break;
       }
       for (int i = 0; i < n; ++i) {
-        ws.q_trial_[i] = limitValue(model.variable(i), ws.q_[i] + ws.dq_[i]);
+        const Variable& v = model.variable(i);
+        const double next = ws.q_[i] + ws.dq_[i];
+        ws.q_trial_[i] = clamped || !v.bounded() ? limitValue(v, next) : next;
       }
       forwardKinematics(model, trial, ws.q_trial_);
       Vector6d e_trial;
