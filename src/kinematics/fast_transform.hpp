@@ -46,10 +46,8 @@ CYCLIK_ALWAYS_INLINE void composeInverse(const Isometry3d& A, const Isometry3d& 
   C.translation() = p;
 }
 
-/// The rotation by theta about a unit axis (Rodrigues).
-CYCLIK_ALWAYS_INLINE Matrix3d axisRotation(const Vector3d& a, double theta) {
-  const double s = std::sin(theta);
-  const double c = std::cos(theta);
+/// The rotation about a unit axis by the angle of sine s and cosine c (Rodrigues).
+CYCLIK_ALWAYS_INLINE Matrix3d axisRotation(const Vector3d& a, double s, double c) {
   const double t = 1.0 - c;
   Matrix3d R;
   R << t * a.x() * a.x() + c, t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
@@ -63,10 +61,11 @@ CYCLIK_ALWAYS_INLINE Matrix3d axisRotation(const Vector3d& a, double theta) {
 CYCLIK_ALWAYS_INLINE Matrix3d rotateAbout(const Matrix3d& R_PJ, const Vector3d& a, double theta) {
   // Rot(e_k, theta) turns the columns u = e_(k+1), w = e_(k+2): u' = c u + s w, w' = c w - s u;
   // about -e_k, s changes sign (a is a unit axis, so a_k = +-1 exactly).
+  const double sin_theta = std::sin(theta);  // one sincos call
+  const double c = std::cos(theta);
   Matrix3d R;
   auto turn = [&](int k, int u, int w) {
-    const double s = a[k] * std::sin(theta);
-    const double c = std::cos(theta);
+    const double s = a[k] * sin_theta;
     R.col(k) = R_PJ.col(k);
     R.col(u) = c * R_PJ.col(u) + s * R_PJ.col(w);
     R.col(w) = c * R_PJ.col(w) - s * R_PJ.col(u);
@@ -78,7 +77,7 @@ CYCLIK_ALWAYS_INLINE Matrix3d rotateAbout(const Matrix3d& R_PJ, const Vector3d& 
   } else if (a.x() == 0.0 && a.y() == 0.0) {
     turn(2, 0, 1);
   } else {
-    R.noalias() = R_PJ * axisRotation(a, theta);
+    R.noalias() = R_PJ * axisRotation(a, sin_theta, c);
   }
   return R;
 }

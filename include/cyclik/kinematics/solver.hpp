@@ -37,10 +37,10 @@ struct SolveOptions {
   /// phase once within `handover` ([orientation (rad), position (m)]).
   IkMethod ccd_method = IkMethod::kNccd;
   double sigma = 0.15;
-  int ccd_sweeps = 5;
+  int ccd_sweeps = 3;
   Eigen::Vector2d handover = Eigen::Vector2d(0.2, 0.02);
   /// Local phase: at most this many damped least-squares iterations per attempt.
-  int local_iterations = 20;
+  int local_iterations = 30;
 
   /// solveMany(): solutions closer than this (max-norm in joint space, continuous joints
   /// modulo 2 pi) count as the same.
