@@ -165,6 +165,23 @@ TEST(PoseError, RotationVectorNearZeroAndNearPi) {
   }
 }
 
+TEST(PoseError, RotationVectorAngleToRoundOff) {
+  // The angle over the whole range, against Eigen's quaternion-based angle-axis conversion.
+  Rng rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, kPi);
+  for (int k = 0; k < 20000; ++k) {
+    const Vector3d axis = Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    const double a = k % 2 ? angle(rng) : 1e-3 * angle(rng);
+    const Matrix3d R = Eigen::AngleAxisd(a, axis).toRotationMatrix();
+    const Vector3d v = rotationVector(R);
+    const Eigen::AngleAxisd reference(R);
+    EXPECT_NEAR(v.norm(), reference.angle(), 1e-13 + 1e-13 * a) << a;
+    if (a > 1e-6 && a < kPi - 1e-6) {
+      EXPECT_LT((v - a * axis).norm(), 1e-9) << a;
+    }
+  }
+}
+
 TEST(PoseError, IsEquation4) {
   Isometry3d X_E = Isometry3d::Identity(), X_G = Isometry3d::Identity();
   X_E.translation() << 0.1, 0.2, 0.3;
