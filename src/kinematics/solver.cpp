@@ -1,6 +1,5 @@
 #include "cyclik/kinematics/solver.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,6 +33,34 @@ bool wrapIntoLimits(const Variable& v, double& value) {
   if (image > v.limits.upper) return false;
   value = image;  // the smallest image at or above the lower limit
   return true;
+}
+
+/// y with A y = r for a symmetric positive definite 6 x 6 A, by Cholesky on fixed-size loops
+/// the compiler unrolls (a third of Eigen's generic LLT here). y = 0 if A is not positive
+/// definite to working precision.
+Vector6d solveSpd6(Matrix6d A, const Vector6d& r) {
+  for (int j = 0; j < 6; ++j) {  // A = L L^T, L in the lower triangle
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 0.0)) return Vector6d::Zero();
+    A(j, j) = std::sqrt(d);
+    const double inverse = 1.0 / A(j, j);
+    for (int i = j + 1; i < 6; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
+      A(i, j) = v * inverse;
+    }
+  }
+  Vector6d y = r;
+  for (int i = 0; i < 6; ++i) {  // L z = r
+    for (int k = 0; k < i; ++k) y[i] -= A(i, k) * y[k];
+    y[i] /= A(i, i);
+  }
+  for (int i = 5; i >= 0; --i) {  // L^T y = z
+    for (int k = i + 1; k < 6; ++k) y[i] -= A(k, i) * y[k];
+    y[i] /= A(i, i);
+  }
+  return y;
 }
 
 /// max_k |e_k| / tolerance_k over the constrained components: <= 1 means within tolerance.
@@ -84,7 +111,8 @@ SolverWorkspace::SolverWorkspace(const KinematicModel& model)
       dq_(VectorXd::Zero(model.nq())),
       best_q_(VectorXd::Zero(model.nq())),
       start_(VectorXd::Zero(model.nq())),
-      J_(Matrix6Xd::Zero(6, model.nq())) {
+      J_(Matrix6Xd::Zero(6, model.nq())),
+      held_(Eigen::VectorXi::Zero(model.nq())) {
   ccd_.q = VectorXd::Zero(model.nq());
 }
 
@@ -144,41 +172,58 @@ struct SolverInternals {
     Vector6d r = residual(data.X_BE, e);
     double cost = r.squaredNorm();
     double lambda = 1e-4;
-    const Matrix3d R_GB = target.X_BG.linear().transpose();
+    const Matrix3d R_BG = target.X_BG.linear();
     const int n = model.nq();
+    // With unit weights the step is the same in the base frame as in the goal frame (a
+    // rotation of both sides), so the base-frame Jacobian serves as it is.
+    const bool unit_weights = (weights.array() == 1.0).all();
+    const Matrix6Xd& J = unit_weights ? data.J : ws.J_;
+    bool jacobian_current = false;  // J is at ws.q_ (it stays so after a rejected step)
     for (int it = 0; it < options.local_iterations; ++it) {
       if (toleranceRatio(e, options.tolerance) <= 1.0) return true;
       ++iterations;
-      computeTipJacobian(model, data);
-      for (int i = 0; i < n; ++i) {
-        const Vector3d w = R_GB * data.J.col(i).head<3>();
-        const Vector3d v = R_GB * data.J.col(i).tail<3>();
-        ws.J_.col(i).head<3>() = w.cwiseProduct(weights.head<3>());
-        ws.J_.col(i).tail<3>() = v.cwiseProduct(weights.tail<3>());
+      if (!jacobian_current) {
+        computeTipJacobian(model, data);
+        if (!unit_weights) {
+          for (int i = 0; i < n; ++i) {
+            const Vector3d w = R_BG.transpose() * data.J.col(i).head<3>();
+            const Vector3d v = R_BG.transpose() * data.J.col(i).tail<3>();
+            ws.J_.col(i).head<3>() = w.cwiseProduct(weights.head<3>());
+            ws.J_.col(i).tail<3>() = v.cwiseProduct(weights.tail<3>());
+          }
+        }
+        jacobian_current = true;
+      }
+      Vector6d rhs = r;
+      if (unit_weights) {
+        rhs.head<3>() = R_BG * r.head<3>();
+        rhs.tail<3>() = R_BG * r.tail<3>();
       }
       // Joints that the step would push through a limit are held there and the step is
       // solved again without them (an active set), so a limit does not stall the descent.
+      ws.held_.setZero();
       for (int pass = 0; pass < 3; ++pass) {
         Matrix6d A = Matrix6d::Zero();
         for (int i = 0; i < n; ++i) {  // J J^T as rank-one updates: fixed-size, unrolled
-          const Vector6d c = ws.J_.col(i);
+          if (ws.held_[i]) continue;
+          const Vector6d c = J.col(i);
           A.noalias() += c * c.transpose();
         }
         A.diagonal().array() += lambda;
-        const Vector6d y = A.llt().solve(r);  // A is positive definite: lambda > 0
-        for (int i = 0; i < n; ++i) ws.dq_[i] = ws.J_.col(i).dot(y);
+        const Vector6d y = solveSpd6(A, rhs);  // A is positive definite: lambda > 0
+        for (int i = 0; i < n; ++i) ws.dq_[i] = ws.held_[i] ? 0.0 : J.col(i).dot(y);
         if (!clamped) break;
-        bool blocked = false;
+        bool held = false;
         for (int i = 0; i < n; ++i) {
           const Variable& v = model.variable(i);
           const double next = ws.q_[i] + ws.dq_[i];
-          if (v.bounded() && (next > v.limits.upper || next < v.limits.lower) &&
-              ws.J_.col(i).squaredNorm() > 0.0) {
-            ws.J_.col(i).setZero();
-            blocked = true;
+          if (!ws.held_[i] && v.bounded() && (next > v.limits.upper || next < v.limits.lower) &&
+              J.col(i).squaredNorm() > 0.0) {
+            ws.held_[i] = 1;
+            held = true;
           }
         }
-        if (!blocked) break;
+        if (!held) break;
       }
       for (int i = 0; i < n; ++i) {
         const Variable& v = model.variable(i);
@@ -195,13 +240,14 @@ struct SolverInternals {
         data.theta.swap(trial.theta);  // the trial's frames become data's: no copy
         data.X_BM.swap(trial.X_BM);
         data.X_BE = trial.X_BE;
+        jacobian_current = false;
         r = r_trial;
         e = e_trial;
         cost = cost_trial;
         lambda = std::max(0.1 * lambda, 1e-12);
         if (stalled && toleranceRatio(e, options.tolerance) > 1.0) return false;  // local minimum
       } else {
-        lambda *= 10.0;  // data still holds ws.q_
+        lambda *= 10.0;  // data and J still hold ws.q_
         if (lambda > 1e4) return false;  // no descent: a local minimum or a limit
       }
     }

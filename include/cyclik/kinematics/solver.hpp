@@ -60,6 +60,7 @@ class SolverWorkspace {
   IkResult ccd_;
   VectorXd q_, q_trial_, dq_, best_q_, start_;
   Matrix6Xd J_;
+  Eigen::VectorXi held_;  ///< the local phase's active set: variables held at a limit
   Rng rng_;
 };
 
