@@ -85,11 +85,13 @@ TEST(Solver, FreeRotationAboutTheToolAxis) {
   SolverWorkspace workspace(model);
   Rng rng(8);
   int successes = 0;
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < 150; ++k) {
     forwardKinematics(model, data, randomConfiguration(model, rng));
     Isometry3d goal = data.X_BE;
-    // Turn the goal about its own z axis: with that axis free, the original pose still solves it.
-    goal.linear() = goal.linear() * Eigen::AngleAxisd(1.0, Vector3d::UnitZ()).toRotationMatrix();
+    // Turn the goal about its own z axis (by up to 3 rad): with that axis free, the original
+    // pose still solves it, however far the goal is turned.
+    const double turn = 1.0 + (k % 3);
+    goal.linear() = goal.linear() * Eigen::AngleAxisd(turn, Vector3d::UnitZ()).toRotationMatrix();
     const IkTarget target = IkTarget::poseWithFreeAxis(goal, 2);
     const IkResult r =
         solve(model, data, workspace, target, randomConfiguration(model, rng), capped());
@@ -102,7 +104,7 @@ TEST(Solver, FreeRotationAboutTheToolAxis) {
     // The tool z axis points where the goal's does.
     EXPECT_NEAR(data.X_BE.linear().col(2).dot(goal.linear().col(2)), 1.0, 1e-9);
   }
-  EXPECT_GE(successes, 98);
+  EXPECT_GE(successes, 147);
 }
 
 TEST(Solver, WeightsTradePositionAgainstOrientation) {
