@@ -414,16 +414,21 @@ struct IkInternals {
     double position_error = 0.0;
     double orientation_error = 0.0;
     bool done = converged(data.X_BE, target, options, position_error, orientation_error);
+    bool fresh = true;  // data and the errors are those of a fresh forward kinematics of ws.q_
     for (int iteration = 1; !done && iteration <= options.max_iterations; ++iteration) {
       iterate(iteration);
       result.iterations = iteration;
+      fresh = false;
       if (converged(data.X_BE, target, options, position_error, orientation_error)) {
         fullForward();  // confirm on fresh forward kinematics, free of update drift
         done = converged(data.X_BE, target, options, position_error, orientation_error);
+        fresh = true;
       }
     }
-    fullForward();
-    converged(data.X_BE, target, options, position_error, orientation_error);
+    if (!fresh) {
+      fullForward();
+      converged(data.X_BE, target, options, position_error, orientation_error);
+    }
     if (done) result.status = IkStatus::kSuccess;
     if (result.q.size() != model.nq()) result.q.resize(model.nq());
     result.q = ws.q_;
@@ -594,13 +599,19 @@ IkResult solveIk(const KinematicModel& model, KinematicData& data, IkWorkspace& 
 }
 
 Vector6d targetError(const Isometry3d& X_BE, const IkTarget& target) {
-  Vector6d e = poseError(X_BE, target.X_BG, 1.0);
+  const Vector6d w = target.effectiveWeights();
+  Vector6d e;
+  if ((w.head<3>().array() == 0.0).all()) {  // orientation free: no rotation vector needed
+    e.head<3>().setZero();
+    e.tail<3>() = target.X_BG.translation() - X_BE.translation();
+  } else {
+    e = poseError(X_BE, target.X_BG, 1.0);
+  }
   if (!target.weights.isOnes()) {
     const Matrix3d& R_BG = target.X_BG.linear();
     e.head<3>() = (R_BG.transpose() * e.head<3>()).eval();
     e.tail<3>() = (R_BG.transpose() * e.tail<3>()).eval();
   }
-  const Vector6d w = target.effectiveWeights();
   for (int k = 0; k < 6; ++k) {
     if (w[k] == 0.0) e[k] = 0.0;
   }

@@ -87,11 +87,16 @@ int freeRotationAxis(const Vector6d& w) {
 
 Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
   const Matrix3d& R_BG = target.X_BG.linear();
-  const Vector6d e_B = poseError(X_BE, target.X_BG, 1.0);
-  Vector6d e;
-  e.head<3>() = R_BG.transpose() * e_B.head<3>();
-  e.tail<3>() = R_BG.transpose() * e_B.tail<3>();
   const Vector6d w = target.effectiveWeights();
+  Vector6d e;
+  if ((w.head<3>().array() == 0.0).all()) {  // orientation free: no rotation vector needed
+    e.head<3>().setZero();
+    e.tail<3>() = R_BG.transpose() * (target.X_BG.translation() - X_BE.translation());
+  } else {
+    const Vector6d e_B = poseError(X_BE, target.X_BG, 1.0);
+    e.head<3>() = R_BG.transpose() * e_B.head<3>();
+    e.tail<3>() = R_BG.transpose() * e_B.tail<3>();
+  }
   const int free_axis = freeRotationAxis(w);
   if (free_axis >= 0) {
     // Free rotation about the goal's axis k: the error is the swing alone, the rotation that
