@@ -325,6 +325,61 @@ def check_f200i_coupling(u, rng):
     return worst
 
 
+def check_dual_arm(d):
+    """The two-arm model: file = generator output, FK of each arm = its DH table, no
+    zero-configuration contacts between non-adjacent links.  Returns (ok, message)."""
+    robot = gm.DUAL_ARM
+    path = os.path.join(d, robot["name"] + ".urdf")
+    u = Urdf(path)
+    ok = True
+    with open(path) as f:
+        if f.read() != gm.dual_arm_urdf():
+            print("%s: file differs from generate_models.py output (regenerate)" % path)
+            ok = False
+    rng = random.Random(1)
+    dp = dr = 0.0
+    frames_zero = {}
+    for side in ("left", "right"):
+        tip = side + "_tool"
+        vars_ = [j for j in u.chain(tip) if j["type"] != "fixed"]
+        ok = ok and len(vars_) == len(robot["dh"])
+        for _ in range(N_FK):
+            q = sample(vars_, rng)
+            T = gm.identity()
+            for j in u.chain(tip):
+                T = gm.matmul(T, j["origin"])
+                if j["type"] != "fixed":
+                    T = gm.matmul(T, axis_angle(j["axis"], q[j["name"]]))
+            R = gm.matmul(gm.trans(0, 0, robot["torso_height"]),
+                          gm.trans(*robot["mounts"][side]))
+            for (name, _, th, dd, a, al, _, _) in robot["dh"]:
+                R = gm.matmul(R, gm.dh(q[side + "_" + name] + th, dd, a, al))
+            R = gm.matmul(R, gm.from_rp(robot["tool"]["R"], robot["tool"]["p"]))
+            a_, b_ = deviation(T, R)
+            dp, dr = max(dp, a_), max(dr, b_)
+        T = gm.identity()
+        frames_zero["base_link"] = T
+        for j in u.chain(tip):
+            T = gm.matmul(T, j["origin"])
+            frames_zero[j["child"]] = T
+    adj = adjacent_pairs(u)
+    links = [l for l in frames_zero if u.links.get(l)]
+    contacts = []
+    for i, a in enumerate(links):
+        for b in links[i + 1:]:
+            if frozenset((a, b)) in adj:
+                continue
+            ga, gb = world_geoms(u, frames_zero, a), world_geoms(u, frames_zero, b)
+            if any(inside(y, p) for x in ga for p in surface_points(x) for y in gb) or \
+                    any(inside(x, p) for y in gb for p in surface_points(y) for x in ga):
+                contacts.append("%s-%s" % (a, b))
+    ok = ok and dp <= TOL and dr <= TOL and not contacts and not u.nonprimitive
+    return ok, ("%-8s two 7-dof arms: max dp %.2e m, max dR %.2e rad (both arms vs DH), "
+                "zero-config contacts: %s%s" % (robot["name"], dp, dr,
+                                               ", ".join(contacts) if contacts else "none",
+                                               "" if ok else "   <-- FAIL"))
+
+
 def main():
     d = gm.models_dir()
     ok = True
@@ -374,6 +429,16 @@ def main():
             if r.returncode != 0:
                 print("         check_urdf FAILED:\n" + r.stdout)
                 ok = False
+    dual_ok, dual_message = check_dual_arm(d)
+    print(dual_message)
+    ok = ok and dual_ok
+    if have_check_urdf:
+        path = os.path.join(d, gm.DUAL_ARM["name"] + ".urdf")
+        r = subprocess.run(["check_urdf", path], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True)
+        if r.returncode != 0:
+            print("         check_urdf FAILED:\n" + r.stdout)
+            ok = False
     print("check_urdf: %s" % ("all files pass" if have_check_urdf and ok else
                               "not installed (skipped)" if not have_check_urdf else "see above"))
     print("RESULT: %s" % ("OK" if ok else "FAILED"))

@@ -170,22 +170,25 @@ void place(const CollisionModel& model, CollisionDataImpl& d, const KinematicDat
   }
   const auto& links = model.links();
   for (size_t l = 0; l < links.size(); ++l) {
-    if (links[l].driven_branch) d.X_BL[l] = linkPlacement(model, kd, static_cast<int>(l));
+    if (links[l].driven_branch) {
+      d.X_BL[l] = internal::linkInBase(model, kd, static_cast<int>(l));
+    }
   }
   const auto& shapes = model.shapes();
+  // An anchored model (a chain through a common ancestor): the world frame W is not the base.
+  const bool anchored = model.anchored();
+  const Isometry3d X_WB = anchored ? worldFromBase(model, kd) : Isometry3d::Identity();
   for (size_t i = 0; i < shapes.size(); ++i) {
     const int l = shapes[i].link;
+    Isometry3d X_BG;
     if (links[static_cast<size_t>(l)].driven_branch) {
-      d.robot[i]->setPose(d.X_BL[static_cast<size_t>(l)] * shapes[i].X_LG);
-      continue;
-    }
-    const int a = model.actuatorOf(static_cast<int>(i));
-    const Isometry3d& X_AG = model.shapeInActuator(static_cast<int>(i));
-    if (a < 0) {
-      d.robot[i]->setPose(X_AG);
+      X_BG = d.X_BL[static_cast<size_t>(l)] * shapes[i].X_LG;
     } else {
-      d.robot[i]->setPose(kd.X_BM[static_cast<size_t>(a)] * X_AG);
+      const int a = model.actuatorOf(static_cast<int>(i));
+      const Isometry3d& X_AG = model.shapeInActuator(static_cast<int>(i));
+      X_BG = a < 0 ? X_AG : kd.X_BM[static_cast<size_t>(a)] * X_AG;
     }
+    d.robot[i]->setPose(anchored ? X_WB * X_BG : X_BG);
   }
 }
 

@@ -155,6 +155,14 @@ CollisionModel buildCollisionModel(const KinematicModel& kinematics,
   CollisionModel model(kinematics);
   model.source_ = geometry.source;
   model.robot_ = geometry.robot;
+  if (geometry.anchor_frame >= static_cast<int>(kinematics.frames().size()) ||
+      !geometry.X_WA.matrix().allFinite()) {
+    throw Error(geometry.source, "link '" + geometry.anchor_link + "'",
+                "the anchor frame is not a frame of the kinematic model");
+  }
+  model.anchor_frame_ = std::max(-1, geometry.anchor_frame);
+  model.X_WA_ = geometry.X_WA;
+  model.world_link_ = model.anchor_frame_ >= 0 ? geometry.world_link : kinematics.baseFrame();
   internal::MeshCache meshes;
   std::map<std::string, int> index_of;  // links with geometry
   std::map<std::string, std::string> parent_of;
@@ -246,12 +254,28 @@ void checkKinematicData(const CollisionModel& model, const KinematicData& data) 
 
 }  // namespace
 
-Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
-                         int link) {
+Isometry3d worldFromBase(const CollisionModel& model, const KinematicData& kinematic_data) {
   checkKinematicData(model, kinematic_data);
+  if (!model.anchored()) return Isometry3d::Identity();
+  return model.X_WA() *
+         framePlacement(model.kinematics(), kinematic_data, model.anchorFrame()).inverse();
+}
+
+namespace internal {
+
+Isometry3d linkInBase(const CollisionModel& model, const KinematicData& kinematic_data, int link) {
   const CollisionLink& l = model.links().at(static_cast<size_t>(link));
   const Isometry3d X_BF = framePlacement(model.kinematics(), kinematic_data, l.frame);
   return X_BF * linkInFrame(l, &kinematic_data.theta);
+}
+
+}  // namespace internal
+
+Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
+                         int link) {
+  checkKinematicData(model, kinematic_data);
+  const Isometry3d X_BL = internal::linkInBase(model, kinematic_data, link);
+  return model.anchored() ? worldFromBase(model, kinematic_data) * X_BL : X_BL;
 }
 
 Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,

@@ -117,4 +117,7 @@ struct CollisionDataImpl {
   }
 };
 
+/// X_BL of a link in the chain's base frame B (linkPlacement() before the anchor transform).
+Isometry3d linkInBase(const CollisionModel& model, const KinematicData& kinematic_data, int link);
+
 }  // namespace cyclik::internal

@@ -501,6 +501,26 @@ struct Loader {
     return pose(joint.parent_to_joint_origin_transform, jointElement(joint.name));
   }
 
+  std::map<std::string, Isometry3d> world_pose;  // links above the anchor: X_WL
+
+  /// X_PC of a joint above the anchor of a chain through a common ancestor, at its value
+  /// (joint_values, or 0 moved into the limits); a joint there driven by the chain is refused.
+  Isometry3d fixedJointTransform(const urdf::Joint& joint) const {
+    const Isometry3d X_PJ = jointOrigin(joint);
+    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
+        joint.type != urdf::Joint::PRISMATIC) {
+      return X_PJ;
+    }
+    const BranchJoint b = branchJoint(joint, X_PJ);
+    if (b.actuator >= 0) {
+      throw Error(source, jointElement(joint.name),
+                  "the joint is above the chain's common ancestor but follows a chain joint "
+                  "through <mimic>",
+                  "joints above the common ancestor of a chain's base and tip stand still");
+    }
+    return X_PJ * motionTransform(b.motion, b.value);
+  }
+
   void checkJointValues(const std::set<std::string>& branch_joints) const {
     for (const auto& entry : options.joint_values) {
       const urdf::JointConstSharedPtr joint = urdf.getJoint(entry.first);
@@ -513,7 +533,7 @@ struct Loader {
                  joint->type == urdf::Joint::PLANAR) {
         problem = "the joint does not move (it stands at its origin)";
       } else if (branch_joints.count(entry.first) == 0) {
-        problem = "the joint is not below the chain's base";
+        problem = "the joint is not below the chain's base (or its common ancestor with the tip)";
       } else if (joint->mimic) {
         problem = "the joint mimics " + inQuotes(joint->mimic->joint_name) + ": set that one";
       }
@@ -526,8 +546,13 @@ struct Loader {
 
   RobotGeometry load() {
     for (int j = 0; j < model.numActuators(); ++j) actuator_by_joint[model.actuator(j).name] = j;
+    std::set<std::string> reversed_frames;
+    for (int j = 0; j < model.numActuators(); ++j) {
+      reversed_frames.insert(reversedJointFrame(model.actuator(j).name));
+    }
     for (size_t f = 0; f < model.frames().size(); ++f) {
       const std::string& name = model.frames()[f].name;
+      if (reversed_frames.count(name) > 0 && !urdf.getLink(name)) continue;
       if (!urdf.getLink(name)) {
         throw Error(source, linkElement(name),
                     "the kinematic model's frame " + inQuotes(name) + " is not a link of robot " +
@@ -538,7 +563,9 @@ struct Loader {
     }
     for (const auto& entry : actuator_by_joint) {
       const urdf::JointConstSharedPtr joint = urdf.getJoint(entry.first);
-      if (!joint || joint->child_link_name != model.actuator(entry.second).child_frame) {
+      const std::string& moving = model.actuator(entry.second).child_frame;
+      if (!joint ||
+          (joint->child_link_name != moving && reversedJointFrame(joint->name) != moving)) {
         throw Error(source, jointElement(entry.first),
                     "the kinematic model's joint does not match the URDF's",
                     "load the KinematicModel from the same URDF");
@@ -550,12 +577,42 @@ struct Loader {
     out.robot = urdf.getName();
     out.visual = options.visual;
     std::set<std::string> branch_joints;
-    // Breadth-first from the base: parents before children.
+    // A chain through a common ancestor A (its base not above its tip): every link of the URDF,
+    // those above A (and off the path to A) rigidly attached to A at their joint values.
+    const urdf::LinkConstSharedPtr base_link = urdf.getLink(model.baseFrame());
+    const urdf::LinkConstSharedPtr tip_link = urdf.getLink(model.tipFrame());
+    std::set<std::string> above_tip;
+    for (urdf::LinkConstSharedPtr l = tip_link; l;) {
+      above_tip.insert(l->name);
+      l = l->parent_joint ? urdf.getLink(l->parent_joint->parent_link_name) : nullptr;
+    }
+    urdf::LinkConstSharedPtr start = base_link;
+    int anchor_frame = -1;
+    Isometry3d X_WA = Isometry3d::Identity();
+    if (above_tip.count(base_link->name) == 0) {
+      urdf::LinkConstSharedPtr anchor = base_link;
+      while (above_tip.count(anchor->name) == 0) {
+        anchor = urdf.getLink(anchor->parent_joint->parent_link_name);
+      }
+      anchor_frame = frame_by_link.at(anchor->name);
+      for (urdf::LinkConstSharedPtr l = anchor; l->parent_joint;) {
+        const urdf::Joint& joint = *l->parent_joint;
+        X_WA = fixedJointTransform(joint) * X_WA;
+        l = urdf.getLink(joint.parent_link_name);
+      }
+      start = urdf.getRoot();
+      out.anchor_frame = anchor_frame;
+      out.anchor_link = anchor->name;
+      out.world_link = start->name;
+      out.X_WA = X_WA;
+    }
+    // Breadth-first from the base (or the root): parents before children.
     struct Item {
       urdf::LinkConstSharedPtr link;
       int parent;  // index into out.links
+      bool above;  // above the anchor: X_WL in X_ML until re-expressed in A
     };
-    std::deque<Item> queue{{urdf.getLink(model.baseFrame()), -1}};
+    std::deque<Item> queue{{start, -1, anchor_frame >= 0}};
     while (!queue.empty()) {
       const Item item = queue.front();
       queue.pop_front();
@@ -563,9 +620,23 @@ struct Loader {
       LinkGeometry g;
       g.link = link.name;
       const auto frame = frame_by_link.find(link.name);
+      bool above = false;
       if (frame != frame_by_link.end()) {
         g.frame = frame->second;
         if (item.parent >= 0) g.parent_link = out.links[static_cast<size_t>(item.parent)].link;
+      } else if (item.above) {
+        // A link above the anchor or beside the path to it: X_WL at the joint values.
+        above = true;
+        g.frame = anchor_frame;
+        if (item.parent >= 0) {
+          const LinkGeometry& parent = out.links[static_cast<size_t>(item.parent)];
+          g.parent_link = parent.link;
+          g.X_ML = world_pose.at(parent.link) * fixedJointTransform(*link.parent_joint);
+          if (link.parent_joint->type != urdf::Joint::FIXED) {
+            branch_joints.insert(link.parent_joint->name);
+          }
+        }
+        world_pose[link.name] = g.X_ML;
       } else {
         const LinkGeometry& parent = out.links.at(static_cast<size_t>(item.parent));
         const urdf::Joint& joint = *link.parent_joint;
@@ -583,6 +654,7 @@ struct Loader {
           g.X_ML = X_PJ;
         }
       }
+      const bool children_above = above;
       readGeometry(link, g);
       out.links.push_back(std::move(g));
       const int index = static_cast<int>(out.links.size()) - 1;
@@ -591,7 +663,13 @@ struct Loader {
                 [](const urdf::LinkSharedPtr& a, const urdf::LinkSharedPtr& b) {
                   return a->name < b->name;
                 });
-      for (const urdf::LinkSharedPtr& child : children) queue.push_back({child, index});
+      for (const urdf::LinkSharedPtr& child : children) {
+        queue.push_back({child, index, children_above});
+      }
+    }
+    // Links above the anchor: X_AL = X_WA^-1 X_WL.
+    for (LinkGeometry& g : out.links) {
+      if (world_pose.count(g.link) > 0) g.X_ML = X_WA.inverse() * g.X_ML;
     }
     checkJointValues(branch_joints);
     return out;

@@ -414,47 +414,94 @@ KinematicModel buildChain(const urdf::ModelInterface& urdf, const UrdfChain& cha
     tip = findLink(urdf, source, chain.tip_link, "tip");
   }
 
-  // Walk from the tip up to the base.
-  std::vector<urdf::JointConstSharedPtr> joints;
-  std::vector<std::string> path{tip->name};
-  for (urdf::LinkConstSharedPtr link = tip; link->name != base->name;) {
-    const urdf::JointConstSharedPtr joint = link->parent_joint;
-    if (!joint || joints.size() > urdf.links_.size()) {
-      std::string up;
-      for (const std::string& name : path) up += (up.empty() ? "" : " <- ") + name;
-      throw Error(source, linkElement(tip->name),
-                  "the tip link is not below the base link " + inQuotes(base->name),
-                  "going up from the tip reaches the root without the base: " + up);
+  // The links from a link up to the root, the link first.
+  const auto pathToRoot = [&](const urdf::LinkConstSharedPtr& from,
+                              std::vector<urdf::JointConstSharedPtr>& joints_up) {
+    std::vector<std::string> names{from->name};
+    joints_up.clear();
+    for (urdf::LinkConstSharedPtr link = from; link->parent_joint;) {
+      const urdf::JointConstSharedPtr joint = link->parent_joint;
+      if (joints_up.size() > urdf.links_.size()) {
+        throw Error(source, linkElement(from->name), "the joints above the link form a cycle");
+      }
+      joints_up.push_back(joint);
+      link = urdf.getLink(joint->parent_link_name);
+      if (!link) {
+        throw Error(source, jointElement(joint->name),
+                    "parent link " + inQuotes(joint->parent_link_name) + " is not defined");
+      }
+      names.push_back(link->name);
     }
-    joints.push_back(joint);
-    link = urdf.getLink(joint->parent_link_name);
-    if (!link) {
-      throw Error(source, jointElement(joint->name),
-                  "parent link " + inQuotes(joint->parent_link_name) + " is not defined");
-    }
-    path.push_back(link->name);
-  }
-  if (joints.empty()) {
+    return names;
+  };
+  if (tip->name == base->name) {
     throw Error(source, linkElement(tip->name), "the tip link is the base link",
                 "choose a tip link below the base link");
   }
+  // The chain goes up from the base to the nearest common ancestor of base and tip, each joint
+  // traversed backwards, then down to the tip (the tip below the base: no joint up).
+  std::vector<urdf::JointConstSharedPtr> tip_up;
+  std::vector<urdf::JointConstSharedPtr> base_up;
+  const std::vector<std::string> tip_path = pathToRoot(tip, tip_up);
+  const std::vector<std::string> base_path = pathToRoot(base, base_up);
+  size_t up_count = base_path.size();  // joints from the base up to the common ancestor
+  size_t down_count = 0;               // joints from the common ancestor down to the tip
+  for (size_t i = 0; i < base_path.size(); ++i) {
+    const auto found = std::find(tip_path.begin(), tip_path.end(), base_path[i]);
+    if (found != tip_path.end()) {
+      up_count = i;
+      down_count = static_cast<size_t>(found - tip_path.begin());
+      break;
+    }
+  }
+  if (up_count == base_path.size()) {
+    throw Error(
+        source, linkElement(tip->name),
+        "the tip link and the base link " + inQuotes(base->name) + " have no common ancestor",
+        "a URDF is a tree with one root link");
+  }
+  std::vector<urdf::JointConstSharedPtr> up(base_up.begin(),
+                                            base_up.begin() + static_cast<long>(up_count));
+  std::vector<urdf::JointConstSharedPtr> joints(tip_up.begin(),
+                                                tip_up.begin() + static_cast<long>(down_count));
   std::reverse(joints.begin(), joints.end());
   const std::string chain_name = base->name + " -> " + tip->name;
   std::set<std::string> chain_joints;
+  for (const urdf::JointConstSharedPtr& joint : up) chain_joints.insert(joint->name);
   for (const urdf::JointConstSharedPtr& joint : joints) chain_joints.insert(joint->name);
 
   KinematicModelBuilder builder(base->name, urdf.getName());
-  for (const urdf::JointConstSharedPtr& joint : joints) {
+  // Joints traversed from child to parent: X_CP = (X_PJ X_JC(theta))^-1 = X_JC(theta)^-1 X_PJ^-1,
+  // the motion about -axis by theta (moving frame "<joint>/reversed", the joint frame as fixed in
+  // the parent) followed by the fixed X_PJ^-1 to the parent link.
+  std::vector<urdf::JointConstSharedPtr> all_joints = up;
+  all_joints.insert(all_joints.end(), joints.begin(), joints.end());
+  for (size_t k = 0; k < all_joints.size(); ++k) {
+    const urdf::JointConstSharedPtr& joint = all_joints[k];
+    const bool reversed = k < up.size();
     const std::string element = jointElement(joint->name);
-    const Isometry3d X_PJ = jointPlacement(source, *joint);
+    const Isometry3d X_PJ = reversed ? Isometry3d::Identity() : jointPlacement(source, *joint);
+    const std::string frame = reversed ? reversedJointFrame(joint->name) : joint->child_link_name;
+    const auto addParentLink = [&] {
+      if (reversed) {
+        builder.addFixed(joint->name + "/origin", jointPlacement(source, *joint).inverse(),
+                         joint->parent_link_name);
+      }
+    };
     switch (joint->type) {
       case urdf::Joint::FIXED:
-        builder.addFixed(joint->name, X_PJ, joint->child_link_name);
+        if (reversed) {
+          builder.addFixed(joint->name, jointPlacement(source, *joint).inverse(),
+                           joint->parent_link_name);
+        } else {
+          builder.addFixed(joint->name, X_PJ, joint->child_link_name);
+        }
         break;
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::CONTINUOUS:
       case urdf::Joint::PRISMATIC: {
-        const Vector3d axis = jointAxis(source, *joint);
+        const Vector3d axis =
+            reversed ? Vector3d(-jointAxis(source, *joint)) : jointAxis(source, *joint);
         const JointMotion motion = joint->type == urdf::Joint::PRISMATIC
                                        ? JointMotion{PrismaticMotion{axis}}
                                        : JointMotion{RevoluteMotion{axis}};
@@ -473,7 +520,8 @@ KinematicModel buildChain(const urdf::ModelInterface& urdf, const UrdfChain& cha
                         "tip link");
           }
           builder.addMimicJoint(joint->name, X_PJ, motion, mimic.joint_name, mimic.multiplier,
-                                mimic.offset, joint->child_link_name);
+                                mimic.offset, frame);
+          addParentLink();
           break;
         }
         JointLimits limits = JointLimits::unbounded();
@@ -493,7 +541,8 @@ KinematicModel buildChain(const urdf::ModelInterface& urdf, const UrdfChain& cha
           limits.lower = joint->limits->lower;
           limits.upper = joint->limits->upper;
         }
-        builder.addJoint(joint->name, X_PJ, motion, limits, joint->child_link_name);
+        builder.addJoint(joint->name, X_PJ, motion, limits, frame);
+        addParentLink();
         break;
       }
       default:
@@ -509,6 +558,8 @@ KinematicModel buildChain(const urdf::ModelInterface& urdf, const UrdfChain& cha
 }
 
 }  // namespace
+
+std::string reversedJointFrame(const std::string& joint) { return joint + "/reversed"; }
 
 KinematicModel loadUrdfModelFromString(const std::string& xml, const UrdfChain& chain,
                                        const std::string& source_name) {

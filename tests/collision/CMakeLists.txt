@@ -2,6 +2,7 @@
 cyclik_add_test(cyclik_collision_test
   SOURCES
     acm_test.cpp
+    closed_chain_collision_test.cpp
     collision_free_ik_test.cpp
     mesh_test.cpp
     query_test.cpp

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "cyclik/kinematics/error.hpp"
 #include "cyclik/kinematics/kinematic_data.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/kinematics/random.hpp"
 
 namespace cyclik {
 namespace {
@@ -429,16 +431,146 @@ TEST(UrdfLoaderErrorTest, UnknownTipLink) {
               AllOf(HasSubstr(kSource), HasSubstr("link 'nowhere'"), HasSubstr("tip link")));
 }
 
-TEST(UrdfLoaderErrorTest, TipNotBelowBase) {
+TEST(UrdfLoaderErrorTest, TipEqualToBaseOrNoSingleLeaf) {
   // Two branches from a: a -> b and a -> c.
   const std::string xml =
       robot(links({"a", "b", "c"}) + revolute("j1", "a", "b") + revolute("j2", "a", "c"));
-  EXPECT_THAT(loadError(xml, {"b", "c"}),
-              AllOf(HasSubstr(kSource), HasSubstr("link 'c'"), HasSubstr("not below the base"),
-                    HasSubstr("c <- a")));
   EXPECT_THAT(loadError(xml, {"a", ""}),
               AllOf(HasSubstr("link 'a'"), HasSubstr("several leaf links"), HasSubstr("'b', 'c'")));
   EXPECT_THAT(loadError(xml, {"b", "b"}), AllOf(HasSubstr("link 'b'"), HasSubstr("base link")));
+}
+
+// ----------------------------------------------------------------------------------------------
+// Chains through a common ancestor (base not above the tip)
+
+/// FK of a chain through the common ancestor against the composition X_AB^-1 X_AT of the two
+/// downward chains from the ancestor, the variables matched by name.
+void expectThroughAncestorFk(const KinematicModel& through, const KinematicModel& to_base,
+                             const KinematicModel& to_tip, int samples, std::uint64_t seed) {
+  ASSERT_EQ(through.nq(), to_base.nq() + to_tip.nq());
+  Rng rng(seed);
+  for (int s = 0; s < samples; ++s) {
+    const VectorXd q = randomConfiguration(through, rng);
+    VectorXd q_base(to_base.nq());
+    VectorXd q_tip(to_tip.nq());
+    for (int i = 0; i < to_base.nq(); ++i) {
+      const int k = through.variableIndex(to_base.variable(i).name);
+      q_base[i] = q[k];
+      EXPECT_EQ(through.variable(k).limits.lower, to_base.variable(i).limits.lower);
+      EXPECT_EQ(through.variable(k).limits.upper, to_base.variable(i).limits.upper);
+    }
+    for (int i = 0; i < to_tip.nq(); ++i) {
+      q_tip[i] = q[through.variableIndex(to_tip.variable(i).name)];
+    }
+    const Isometry3d expected = tipPose(to_base, q_base).inverse() * tipPose(to_tip, q_tip);
+    const Isometry3d actual = tipPose(through, q);
+    EXPECT_LT((actual.translation() - expected.translation()).norm(), 1e-12);
+    EXPECT_LT((actual.linear() - expected.linear()).norm(), 1e-12);
+  }
+}
+
+TEST(UrdfThroughAncestorTest, TwoArmToolToToolIsTheCompositionOfBothArms) {
+  const std::string path = std::string(CYCLIK_MODELS_DIR) + "/dual_arm.urdf";
+  const KinematicModel through = loadUrdfModel(path, {"left_tool", "right_tool"});
+  const KinematicModel left = loadUrdfModel(path, {"base_link", "left_tool"});
+  const KinematicModel right = loadUrdfModel(path, {"base_link", "right_tool"});
+  EXPECT_EQ(through.nq(), 14);
+  EXPECT_EQ(through.baseFrame(), "left_tool");
+  EXPECT_EQ(through.tipFrame(), "right_tool");
+  // Up the left arm (joint 7 first), down the right arm.
+  EXPECT_EQ(through.variable(0).name, "left_joint_7");
+  EXPECT_EQ(through.variable(6).name, "left_joint_1");
+  EXPECT_EQ(through.variable(7).name, "right_joint_1");
+  EXPECT_NO_THROW(through.frameIndex("torso"));
+  EXPECT_NO_THROW(through.frameIndex(reversedJointFrame("left_joint_3")));
+  expectThroughAncestorFk(through, left, right, 50, 11);
+  // And the other way round.
+  const KinematicModel back = loadUrdfModel(path, {"right_tool", "left_tool"});
+  expectThroughAncestorFk(back, right, left, 20, 12);
+}
+
+TEST(UrdfThroughAncestorTest, PrismaticMimicAndOffsetsOnTheWayUp) {
+  // r -> a (revolute about x, rotated origin) -> b (prismatic along y, mimics j3)
+  //   -> c (fixed); r -> d (revolute j3 about z) -> e (continuous). Chain c -> e.
+  const std::string xml = robot(
+      links({"r", "a", "b", "c", "d", "e"}) +
+      joint("j1", "revolute", "r", "a",
+            "<origin xyz=\"0.1 0.2 0.3\" rpy=\"0.3 -0.2 0.5\"/><axis xyz=\"1 0 0\"/>" + kLimit) +
+      joint("j2", "prismatic", "a", "b",
+            "<origin xyz=\"0 0 0.4\" rpy=\"0 0.4 0\"/><axis xyz=\"0 1 0\"/>" + kLimit +
+                "<mimic joint=\"j3\" multiplier=\"0.5\" offset=\"0.05\"/>") +
+      joint("f", "fixed", "b", "c", "<origin xyz=\"0.2 0 0\" rpy=\"0.1 0.2 0.3\"/>") +
+      joint("j3", "revolute", "r", "d",
+            "<origin xyz=\"-0.3 0 0.1\" rpy=\"0 0 1\"/>" + kAxisZ + kLimit) +
+      joint("j4", "continuous", "d", "e",
+            "<origin xyz=\"0 0.5 0\"/><axis xyz=\"0 1 1\"/><limit effort=\"1\" velocity=\"1\"/>"));
+  const KinematicModel through = loadUrdfModelFromString(xml, {"c", "e"}, kSource);
+  ASSERT_EQ(through.nq(), 3);  // j1, j3, j4 (j2 follows j3)
+  EXPECT_EQ(through.numActuators(), 4);
+  EXPECT_EQ(through.variable(0).name, "j1");
+  // Compose by hand: X_ce = X_rc^-1 X_re.
+  Rng rng(5);
+  for (int s = 0; s < 20; ++s) {
+    const double q1 = uniformReal(rng, -1.0, 1.0);
+    const double q3 = uniformReal(rng, -1.0, 1.0);
+    const double q4 = uniformReal(rng, -3.0, 3.0);
+    const auto origin = [](const Vector3d& p, const Vector3d& rpy) {
+      Isometry3d X = Isometry3d::Identity();
+      X.linear() = (Eigen::AngleAxisd(rpy.z(), Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(rpy.y(), Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(rpy.x(), Vector3d::UnitX()))
+                       .toRotationMatrix();
+      X.translation() = p;
+      return X;
+    };
+    const auto rot = [](const Vector3d& axis, double t) {
+      Isometry3d X = Isometry3d::Identity();
+      X.linear() = Eigen::AngleAxisd(t, axis.normalized()).toRotationMatrix();
+      return X;
+    };
+    Isometry3d slide = Isometry3d::Identity();
+    slide.translation() = Vector3d::UnitY() * (0.5 * q3 + 0.05);
+    const Isometry3d X_rc = origin({0.1, 0.2, 0.3}, {0.3, -0.2, 0.5}) * rot(Vector3d::UnitX(), q1) *
+                            origin({0, 0, 0.4}, {0, 0.4, 0}) * slide *
+                            origin({0.2, 0, 0}, {0.1, 0.2, 0.3});
+    const Isometry3d X_re = origin({-0.3, 0, 0.1}, {0, 0, 1}) * rot(Vector3d::UnitZ(), q3) *
+                            origin({0, 0.5, 0}, {0, 0, 0}) * rot(Vector3d(0, 1, 1), q4);
+    const Isometry3d expected = X_rc.inverse() * X_re;
+    VectorXd q(3);
+    q << q1, q3, q4;
+    const Isometry3d actual = tipPose(through, q);
+    EXPECT_LT((actual.translation() - expected.translation()).norm(), 1e-12);
+    EXPECT_LT((actual.linear() - expected.linear()).norm(), 1e-12);
+  }
+  // The Jacobian of the through chain against finite differences.
+  KinematicData data(through);
+  VectorXd q(3);
+  q << 0.3, -0.4, 1.2;
+  forwardKinematics(through, data, q);
+  Matrix6Xd J(6, 3);
+  computeFrameJacobian(through, data, through.tipFrameIndex(), J);
+  const Isometry3d X0 = tipPose(through, q);
+  for (int i = 0; i < 3; ++i) {
+    VectorXd qh = q;
+    const double h = 1e-6;
+    qh[i] += h;
+    const Isometry3d X1 = tipPose(through, qh);
+    const Vector3d v = (X1.translation() - X0.translation()) / h;
+    const Vector3d w = rotationVector(X1.linear() * X0.linear().transpose()) / h;
+    EXPECT_LT((J.col(i).head<3>() - w).norm(), 1e-5) << "column " << i;
+    EXPECT_LT((J.col(i).tail<3>() - v).norm(), 1e-5) << "column " << i;
+  }
+}
+
+TEST(UrdfThroughAncestorTest, BadNamesStillNameTheLink) {
+  const std::string path = std::string(CYCLIK_MODELS_DIR) + "/dual_arm.urdf";
+  const std::optional<Error> e = errorOf([&] { loadUrdfModel(path, {"left_tool", "right_hand"}); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->file(), path);
+  EXPECT_THAT(e->what(), AllOf(HasSubstr("link 'right_hand'"), HasSubstr("tip link")));
+  const std::optional<Error> b = errorOf([&] { loadUrdfModel(path, {"left_hand", "right_tool"}); });
+  ASSERT_TRUE(b.has_value());
+  EXPECT_THAT(b->what(), AllOf(HasSubstr("link 'left_hand'"), HasSubstr("base link")));
 }
 
 TEST(UrdfLoaderErrorTest, MimicOfJointNotInChain) {

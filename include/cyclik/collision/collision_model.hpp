@@ -62,7 +62,8 @@ class CollisionModel {
   int linkIndex(const std::string& name) const;
   /// -1 if there is no link with geometry of that name.
   int findLink(const std::string& name) const;
-  /// True if `name` is a URDF link at or below the base, with or without geometry.
+  /// True if `name` is a URDF link at or below the base (any link of an anchored model), with or
+  /// without geometry.
   bool isUrdfLink(const std::string& name) const;
 
   const std::vector<RobotShape>& shapes() const { return shapes_; }
@@ -77,6 +78,16 @@ class CollisionModel {
   /// The shape pairs (i < j) self-collision queries check: different links whose pair the
   /// matrix does not allow.
   const std::vector<std::pair<int, int>>& selfCheckPairs() const { return self_pairs_; }
+
+  /// -1, or for a chain through a common ancestor (see RobotGeometry) the KinematicModel frame
+  /// of that ancestor A: the model is anchored, its world frame W is the URDF root (worldLink())
+  /// and not the chain's base B, which moves with q. Robot placements and obstacles are in W.
+  int anchorFrame() const { return anchor_frame_; }
+  bool anchored() const { return anchor_frame_ >= 0; }
+  /// The pose of A in W (identity when not anchored).
+  const Isometry3d& X_WA() const { return X_WA_; }
+  /// The URDF link of W: the root for an anchored model, the chain's base otherwise.
+  const std::string& worldLink() const { return world_link_; }
 
   /// X_AG: shape i in the moving frame of KinematicModel actuator actuatorOf(i) (-1: the base
   /// frame), valid for shapes of links without a driven branch.
@@ -98,6 +109,9 @@ class CollisionModel {
   std::vector<Isometry3d> X_AG_;
   std::vector<int> shape_actuator_;
   int num_meshes_ = 0;
+  int anchor_frame_ = -1;
+  Isometry3d X_WA_ = Isometry3d::Identity();
+  std::string world_link_;
   AllowedCollisionMatrix acm_;
   std::vector<std::pair<int, int>> self_pairs_;
 };
@@ -113,12 +127,18 @@ CollisionModel buildCollisionModel(const KinematicModel& kinematics, const Robot
 CollisionModel loadCollisionModel(const std::string& urdf_path, const KinematicModel& kinematics,
                                   const UrdfGeometryOptions& options = {});
 
-/// X_BL of link `link` (an index into model.links()) at the state of `kinematic_data`.
+/// X_WB: the chain's base frame B in the model's world frame W at the state of
+/// `kinematic_data`: X_WA * X_BA(q)^-1 for an anchored model, the identity otherwise (W = B).
+/// @pre forwardKinematics(model.kinematics(), kinematic_data, q) was called.
+Isometry3d worldFromBase(const CollisionModel& model, const KinematicData& kinematic_data);
+
+/// X_WL of link `link` (an index into model.links()) at the state of `kinematic_data`, in the
+/// model's world frame W (the base frame B unless the model is anchored).
 /// @pre forwardKinematics(model.kinematics(), kinematic_data, q) was called.
 Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
                          int link);
 
-/// X_BG of shape `shape` at the state of `kinematic_data` (the pose its FCL object gets).
+/// X_WG of shape `shape` at the state of `kinematic_data` (the pose its FCL object gets).
 Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,
                           int shape);
 

@@ -3,7 +3,9 @@
 /// The world around the robot: obstacles (primitives and meshes with poses) built in code or read
 /// from a scene file.
 ///
-/// Scene file format (JSON, RFC 8259, UTF-8; version 1). Poses are in the robot's base frame B;
+/// Scene file format (JSON, RFC 8259, UTF-8; version 1). Poses are in the robot's base frame B
+/// (for an anchored CollisionModel, a chain through a common ancestor: its world frame, the URDF
+/// root; see CollisionModel::anchored());
 /// lengths in metres, angles in radians:
 ///
 ///     {

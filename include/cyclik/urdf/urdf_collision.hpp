@@ -81,11 +81,23 @@ struct LinkGeometry {
 
 /// The geometry of a robot: every link at or below the chain's base (links above the base are
 /// left out), parents before children.
+///
+/// For a chain through a common ancestor (UrdfChain with the base not above the tip, e.g. from
+/// one arm's tool to the other's) the base moves with q, so the geometry is anchored instead:
+/// every link of the URDF is listed, from the root; `anchor_frame` is the model frame of the
+/// common ancestor A, and the world frame W is the URDF root, X_WA the pose of A in it (joints
+/// above A at their joint_values or 0). Links above A, or beside the path from the root to A,
+/// are rigidly attached to A (frame = anchor_frame, no branch joints). A link's pose in W is
+/// X_WA * X_BA(q)^-1 * X_BL(q).
 struct RobotGeometry {
   std::string source;   ///< the URDF file (or the source name given for a string)
   std::string robot;    ///< the URDF robot name
   bool visual = false;  ///< read from `<visual>` rather than `<collision>` elements
   std::vector<LinkGeometry> links;
+  int anchor_frame = -1;    ///< model frame of the common ancestor A; -1: not anchored (W = B)
+  std::string anchor_link;  ///< the URDF link A (anchored geometry only)
+  std::string world_link;   ///< the URDF root link W (anchored geometry only)
+  Isometry3d X_WA = Isometry3d::Identity();  ///< A in W (anchored geometry only)
 };
 
 /// What loadUrdfGeometry() reads and how it finds mesh files.

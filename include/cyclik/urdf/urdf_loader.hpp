@@ -7,6 +7,14 @@
 namespace cyclik {
 
 /// What to load from a URDF.
+///
+/// The base need not be above the tip: a chain between any two links runs through their
+/// nearest common ancestor A (e.g. from one arm's tool to the other's, for a closed chain).
+/// From the base up to A each joint is traversed backwards: a joint with origin X_PJ and axis a
+/// becomes a joint of the same variable and limits moving about -a, whose moving frame is named
+/// reversedJointFrame(joint) (the joint frame as fixed in the parent link), followed by the fixed
+/// transform X_PJ^-1 to the parent link (a fixed joint named "<joint>/origin"). From A down to
+/// the tip the joints are as usual.
 struct UrdfChain {
   std::string base_link;  ///< the chain's base frame; empty: the URDF root link
   std::string tip_link;   ///< the chain's tip frame; empty: the only leaf below the base
@@ -21,10 +29,14 @@ struct UrdfChain {
 /// J2/J3) is written as an extra coincident joint that mimics the driving joint.
 ///
 /// @throws cyclik::Error naming the file and the element for: a missing or unreadable file,
-/// XML or URDF syntax errors, an unknown base or tip link, a tip not below the base, a mimic of a
+/// XML or URDF syntax errors, an unknown base or tip link, a tip equal to the base, a mimic of a
 /// joint not in the chain, a mimic cycle, non-finite numbers, lower > upper, a zero axis, and
 /// joint types other than revolute, continuous, prismatic and fixed on the chain.
 KinematicModel loadUrdfModel(const std::string& path, const UrdfChain& chain = {});
+
+/// The name of the moving frame of `joint` traversed backwards (child to parent) on a chain
+/// through a common ancestor: "<joint>/reversed".
+std::string reversedJointFrame(const std::string& joint);
 
 /// The same from a URDF document in memory; `source_name` stands for the file in messages.
 KinematicModel loadUrdfModelFromString(const std::string& xml, const UrdfChain& chain = {},
