@@ -18,6 +18,9 @@ include(cyclikDependencies)
 include(cyclikWarnings)
 
 add_subdirectory(src)
+if(CYCLIK_BUILD_PLANNERS)
+  add_subdirectory(planners)  # cyclik::planners, the OMPL adapters (their own include/ and src/)
+endif()
 add_subdirectory(bench)  # the paper's experiment always; the benchmarks with CYCLIK_BUILD_BENCHMARKS
 
 if(CYCLIK_BUILD_DEMOS)

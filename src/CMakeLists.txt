@@ -37,7 +37,8 @@ endif()
 # cyclik::cyclik: everything that was built.
 add_library(cyclik_cyclik INTERFACE)
 target_link_libraries(cyclik_cyclik INTERFACE cyclik_kinematics cyclik_urdf
-  $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik::collision>)
+  $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik::collision>
+  $<$<BOOL:${CYCLIK_BUILD_PLANNERS}>:cyclik::planners>)
 set_target_properties(cyclik_cyclik PROPERTIES EXPORT_NAME cyclik)
 add_library(cyclik::cyclik ALIAS cyclik_cyclik)
 

@@ -51,3 +51,6 @@ cyclik_add_test(cyclik_paper_experiment_test
 if(CYCLIK_BUILD_COLLISION)
   add_subdirectory(collision)
 endif()
+if(CYCLIK_BUILD_PLANNERS)
+  add_subdirectory(planners)
+endif()

@@ -1,0 +1,251 @@
+// Planning to Cartesian goals through PlanningSetup: exact solutions whose states and motions are
+// valid by an independent check, the seven planners ending by their time limits with the goal
+// samplers, clear statuses for unreachable and colliding goals, restarts, path files.
+
+#include <gtest/gtest.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cyclik/kinematics/error.hpp"
+#include "cyclik/planners/planning_setup.hpp"
+#include "demo_problem.hpp"
+
+namespace cyclik::planners {
+namespace {
+
+namespace og = ompl::geometric;
+
+/// Slack on top of a planner's time limit for returning (setup, the last IK sample, joining
+/// threads); the tests assert termination, not speed.
+constexpr double kSlack = 5.0;
+
+double seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Planning : ::testing::Test {
+  static void SetUpTestSuite() { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
+  test::DemoProblem problem;
+
+  std::unique_ptr<PlanningSetup> makeSetup(const CartesianGoal& goal, bool lazy) const {
+    PlanningOptions options;
+    options.lazy_goal = lazy;
+    options.goal.max_goals = 6;
+    options.simplify_time = 0.2;
+    options.max_displacement = 0.02;  // a coarser path than the demo's: fewer states to check
+    return std::make_unique<PlanningSetup>(problem.model, problem.world, goal, problem.start,
+                                           options);
+  }
+
+  /// The path starts at the start, ends at the goal, and every state and every motion (checked
+  /// at half the planner's resolution, i.e. every 1 cm of robot motion at most) is valid by the
+  /// reference check.
+  void expectValidPath(const PlanningSetup& setup, const std::vector<VectorXd>& path,
+                       const CartesianGoal& goal) const {
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_LT((path.front() - problem.start).norm(), 1e-12);
+    KinematicData data(problem.kinematics);
+    forwardKinematics(problem.kinematics, data, path.back());
+    bool reached = false;
+    for (const IkTarget& t : goal.targets) {
+      reached = reached || withinTolerance(data.X_BE, t, goal.tolerance * 1.0000001);
+    }
+    EXPECT_TRUE(reached) << path.back().transpose();
+    test::ReferenceCheck reference = problem.reference();
+    const JointStateSpace& space = *setup.space();
+    const double step = space.getLongestValidSegmentLength() / 2.0;
+    ompl::base::ScopedState<> a(setup.space()), b(setup.space()), s(setup.space());
+    int checked = 0;
+    for (size_t i = 0; i < path.size(); ++i) {
+      ASSERT_TRUE(problem.independentlyValid(reference, path[i])) << "state " << i;
+      if (i == 0) continue;
+      space.setConfiguration(a.get(), path[i - 1]);
+      space.setConfiguration(b.get(), path[i]);
+      const int n = static_cast<int>(std::ceil(space.distance(a.get(), b.get()) / step));
+      for (int k = 1; k < n; ++k) {
+        space.interpolate(a.get(), b.get(), static_cast<double>(k) / n, s.get());
+        ASSERT_TRUE(problem.independentlyValid(reference, JointStateSpace::configuration(s.get(), 6)))
+            << "motion " << i - 1 << " -> " << i << " at " << k << "/" << n;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked + static_cast<int>(path.size()), 100);
+  }
+};
+
+TEST_F(Planning, RRTConnectSolvesTheDemoProblemWithAValidPath) {
+  const CartesianGoal goal = CartesianGoal::pose(problem.X_BG);
+  for (bool lazy : {false, true}) {
+    SCOPED_TRACE(lazy ? "lazy goal" : "on-demand goal");
+    auto setup = makeSetup(goal, lazy);
+    const PlanResult r = setup->plan(10.0);
+    ASSERT_TRUE(r.exact) << r.status.asString();
+    EXPECT_LT(r.position_error, 1e-4);
+    EXPECT_LT(r.orientation_error, 1e-4);
+    EXPECT_GT(r.path_length, 0.0);
+    expectValidPath(*setup, r.path, goal);
+  }
+}
+
+ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "RRT") return std::make_shared<og::RRT>(si);
+  if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "PRM") return std::make_shared<og::PRM>(si);
+  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
+  if (name == "BITstar") return std::make_shared<og::BITstar>(si);
+  return std::make_shared<og::AITstar>(si);
+}
+
+const std::vector<std::string> kPlanners = {"RRTConnect", "RRT",     "RRTstar", "PRM",
+                                            "KPIECE1",    "BITstar", "AITstar"};
+
+// Each planner with each sampler returns by its time limit; a solution it calls exact is one.
+TEST_F(Planning, SevenPlannersEndByTheirTimeLimit) {
+  const CartesianGoal goal = CartesianGoal::pose(problem.X_BG);
+  const double limit = 0.4;
+  int exact = 0;
+  for (bool lazy : {false, true}) {
+    auto setup = makeSetup(goal, lazy);
+    for (const std::string& name : kPlanners) {
+      SCOPED_TRACE(name + (lazy ? " (lazy goal)" : " (on-demand goal)"));
+      setup->simpleSetup().setPlanner(makePlanner(name, setup->simpleSetup().getSpaceInformation()));
+      setup->clear();
+      PlanResult r;
+      const double t = seconds([&] { r = setup->plan(limit); });
+      EXPECT_LT(t, limit + kSlack);
+      EXPECT_NE(r.status, ompl::base::PlannerStatus::CRASH);
+      if (r.exact) {
+        ++exact;
+        expectValidPath(*setup, r.path, goal);
+      }
+    }
+  }
+  EXPECT_GE(exact, 6);  // at least RRTConnect, PRM, BIT* with both samplers
+}
+
+TEST_F(Planning, UnreachableGoalEndsWithAClearStatus) {
+  Isometry3d far = problem.X_BG;
+  far.translation() = Vector3d(4.0, 0.0, 0.5);
+  const CartesianGoal goal = CartesianGoal::pose(far);
+  for (bool lazy : {false, true}) {
+    auto setup = makeSetup(goal, lazy);
+    for (const char* name : {"RRTConnect", "BITstar", "AITstar"}) {
+      SCOPED_TRACE(std::string(name) + (lazy ? " (lazy goal)" : " (on-demand goal)"));
+      setup->simpleSetup().setPlanner(makePlanner(name, setup->simpleSetup().getSpaceInformation()));
+      setup->clear();
+      PlanResult r;
+      const double limit = 1.0;
+      const double t = seconds([&] { r = setup->plan(limit); });
+      EXPECT_LT(t, limit + kSlack);
+      EXPECT_FALSE(r.exact);
+      EXPECT_TRUE(r.path.empty());
+      EXPECT_EQ(setup->goalStats().goals, 0);
+      EXPECT_EQ(r.status, ompl::base::PlannerStatus::INVALID_GOAL) << r.status.asString();
+      EXPECT_NE(r.message.find("no goal state"), std::string::npos) << r.message;
+    }
+  }
+}
+
+TEST_F(Planning, CollidingGoalEndsWithAClearStatus) {
+  // The tool inside the post: every IK solution collides.
+  Isometry3d inside = problem.X_BG;
+  inside.translation() = Vector3d(0.85, 0.05, 0.9);
+  const CartesianGoal goal = CartesianGoal::pose(inside);
+  auto setup = makeSetup(goal, false);
+  PlanResult r;
+  const double t = seconds([&] { r = setup->plan(1.0); });
+  EXPECT_LT(t, 1.0 + kSlack);
+  EXPECT_FALSE(r.exact);
+  EXPECT_EQ(r.status, ompl::base::PlannerStatus::INVALID_GOAL) << r.status.asString();
+  EXPECT_EQ(setup->goalStats().goals, 0);
+  EXPECT_GT(setup->goalStats().ik_rejected, 0);  // solutions existed, all in collision
+}
+
+TEST_F(Planning, SamplerRestartsAcrossTwoSolves) {
+  const CartesianGoal goal = CartesianGoal::pose(problem.X_BG);
+  auto setup = makeSetup(goal, true);
+  const PlanResult first = setup->plan(10.0);
+  ASSERT_TRUE(first.exact);
+  const GoalSamplerStats s1 = setup->goalStats();
+  EXPECT_GT(s1.goals, 0);
+  setup->clear();  // stops the thread, forgets the states and budget, starts again
+  const PlanResult second = setup->plan(10.0);
+  ASSERT_TRUE(second.exact) << second.status.asString();
+  EXPECT_GT(setup->goalStats().goals, 0);
+  EXPECT_LE(setup->goalStats().goals, 6);
+  expectValidPath(*setup, second.path, goal);
+  // And without clear(): the goal keeps its states, the planner continues.
+  const PlanResult third = setup->plan(10.0);
+  EXPECT_TRUE(third.exact) << third.status.asString();
+}
+
+TEST_F(Planning, StartInCollisionIsRefused) {
+  const VectorXd start = VectorXd::Zero(6);  // the arm stretched out forward, through the block
+  CollisionWorld world = problem.world;
+  world.addBox("block", Vector3d(0.3, 0.3, 0.3), Isometry3d(Eigen::Translation3d(0.2, 0, 0.8)));
+  try {
+    PlanningSetup setup(problem.model, world, CartesianGoal::pose(problem.X_BG), start);
+    FAIL() << "a start in collision was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("block"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(PlanningSetup(problem.model, problem.world, CartesianGoal::pose(problem.X_BG),
+                             VectorXd::Zero(5)),
+               std::invalid_argument);
+}
+
+TEST_F(Planning, PathFiles) {
+  const CartesianGoal goal = CartesianGoal::pose(problem.X_BG);
+  auto setup = makeSetup(goal, false);
+  const PlanResult r = setup->plan(10.0);
+  ASSERT_TRUE(r.exact);
+  const std::string csv = ::testing::TempDir() + "/cyclik_path.csv";
+  const std::string json = ::testing::TempDir() + "/cyclik_path.json";
+  savePath(csv, problem.kinematics, r.path);
+  savePath(json, problem.kinematics, r.path);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "step,q_joint_a1,q_joint_a2,q_joint_a3,q_joint_a4,q_joint_a5,q_joint_a6,x,y,z,"
+                  "qw,qx,qy,qz");
+  size_t rows = 0;
+  std::string last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, r.path.size());
+  // The last row's tool position is the goal's.
+  std::stringstream fields(last);
+  std::vector<double> values;
+  for (std::string f; std::getline(fields, f, ',');) values.push_back(std::stod(f));
+  ASSERT_EQ(values.size(), 14u);
+  EXPECT_NEAR(values[7], problem.X_BG.translation().x(), 1e-4);
+  EXPECT_NEAR(values[8], problem.X_BG.translation().y(), 1e-4);
+  EXPECT_NEAR(values[9], problem.X_BG.translation().z(), 1e-4);
+  std::ifstream j(json);
+  std::stringstream text;
+  text << j.rdbuf();
+  EXPECT_NE(text.str().find("\"tip_frame\": \"tool0\""), std::string::npos);
+  EXPECT_THROW(savePath("/nonexistent-dir/x.csv", problem.kinematics, r.path), Error);
+}
+
+}  // namespace
+}  // namespace cyclik::planners
