@@ -1,0 +1,198 @@
+// Demo 04: constrained planning with the tool kept upright.
+//
+//   04_constrained_upright [ROBOT.urdf] [--space projected|atlas|tangent] [--time SECONDS]
+//                          [--seed N] [--down]
+//
+// A single 7-axis arm (default models/lwa3.urdf, run from the repository root) carries a full
+// cup: its tool z axis stays vertical (up; lwa3's tool0 z points back along the last link, so
+// the hand points down; free rotation about the vertical) while it moves from one side of a post to
+// the other, over it. The constraint is cyclik::planners::AxisConstraint (analytic Jacobian, CCD
+// projection) on OMPL's ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace); the
+// states are checked by cyclik's validity checker (limits, self collision, the post). Prints the
+// planning time, the path length, and the largest constraint error (the tool axis' angle from the
+// vertical, measured with forward kinematics) along the simplified and interpolated path.
+
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "cyclik/collision/collision_model.hpp"
+#include "cyclik/collision/collision_world.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/kinematics/random.hpp"
+#include "cyclik/kinematics/solver.hpp"
+#include "cyclik/planners/constraints.hpp"
+#include "cyclik/planners/joint_state_space.hpp"
+#include "cyclik/planners/state_validity_checker.hpp"
+#include "cyclik/urdf/urdf_loader.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using namespace cyclik;
+
+namespace {
+
+const char* const kUsage =
+    "usage: 04_constrained_upright [ROBOT.urdf] [--space projected|atlas|tangent] "
+    "[--time SECONDS] [--seed N] [--down]\n"
+    "  --down   hold the tool z axis down instead of up\n";
+
+/// A collision-free configuration with the tool at p, its z axis up (`down` false) or down (any
+/// rotation about it).
+bool uprightConfiguration(const KinematicModel& model, const planners::StateValidityChecker& svc,
+                          const Vector3d& p, bool down, std::uint64_t seed, VectorXd& q) {
+  Isometry3d X = Isometry3d::Identity();
+  if (down) X.linear() = Eigen::AngleAxisd(M_PI, Vector3d::UnitX()).toRotationMatrix();
+  X.translation() = p;
+  const IkTarget target = IkTarget::poseWithFreeAxis(X, 2);
+  KinematicData data(model);
+  SolverWorkspace workspace(model);
+  SolveOptions options;
+  options.timeout = 10.0;  // the attempt cap ends the solve: the same seed, the same result
+  options.preference = SolvePreference::kFirst;
+  VectorXd seed_q = VectorXd::Zero(model.nq());
+  Rng rng(seed);
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    if (attempt > 0) randomConfiguration(model, rng, seed_q);
+    options.seed = seed + static_cast<std::uint64_t>(attempt);
+    options.max_attempts = 20;
+    const IkResult r = solve(model, data, workspace, target, seed_q, options);
+    if (r.success() && svc.isValidConfiguration(r.q)) {
+      q = r.q;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string urdf = "models/lwa3.urdf";
+  std::string space_name = "projected";
+  double time_limit = 10.0;
+  std::uint64_t seed = 1;
+  bool down = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has = i + 1 < argc;
+    if (a == "--space" && has) {
+      space_name = argv[++i];
+    } else if (a == "--time" && has) {
+      time_limit = std::atof(argv[++i]);
+    } else if (a == "--seed" && has) {
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--down") {
+      down = true;
+    } else if (a == "-h" || a == "--help") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (!a.empty() && a[0] != '-') {
+      urdf = a;
+    } else {
+      std::fprintf(stderr, "error: unknown argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (space_name != "projected" && space_name != "atlas" && space_name != "tangent") {
+    std::fprintf(stderr, "error: --space must be projected, atlas or tangent\n%s", kUsage);
+    return 2;
+  }
+  try {
+    ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const KinematicModel model = loadUrdfModel(urdf);
+    auto collision = std::make_shared<const CollisionModel>(loadCollisionModel(urdf, model));
+    // A post between the start and the goal, 0.7 m high, in front of the arm.
+    CollisionWorld world;
+    Isometry3d X_post = Isometry3d::Identity();
+    X_post.translation() = Vector3d(0.5, 0.0, 0.35);
+    world.addBox("post", Vector3d(0.12, 0.12, 0.7), X_post);
+
+    // The tool axis held vertical, free rotation about it: lwa3's tool0 z points back along
+    // the last link, so z up is the hand pointing down; --down for tools whose z points out.
+    const Vector3d vertical(0.0, 0.0, down ? -1.0 : 1.0);
+    auto constraint =
+        std::make_shared<planners::AxisConstraint>(model, Vector3d::UnitZ(), vertical);
+    auto ambient = std::make_shared<planners::JointStateSpace>(model);
+    ob::ConstrainedStateSpacePtr css;
+    ob::ConstrainedSpaceInformationPtr csi;
+    if (space_name == "projected") {
+      css = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
+      csi = std::make_shared<ob::ConstrainedSpaceInformation>(css);
+    } else if (space_name == "atlas") {
+      css = std::make_shared<ob::AtlasStateSpace>(ambient, constraint);
+      csi = std::make_shared<ob::ConstrainedSpaceInformation>(css);
+    } else {
+      css = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
+      csi = std::make_shared<ob::TangentBundleSpaceInformation>(css);
+    }
+    auto svc = std::make_shared<planners::StateValidityChecker>(csi, collision, world);
+    csi->setStateValidityChecker(svc);
+    css->setup();
+
+    VectorXd q_start, q_goal;
+    if (!uprightConfiguration(model, *svc, Vector3d(0.5, -0.3, 0.8), down, seed, q_start) ||
+        !uprightConfiguration(model, *svc, Vector3d(0.5, 0.3, 0.8), down, seed + 100, q_goal)) {
+      std::fprintf(stderr, "error: no collision-free upright start or goal configuration\n");
+      return 1;
+    }
+    og::SimpleSetup ss(csi);
+    ob::ScopedState<> start(css), goal(css);
+    start->as<ob::ConstrainedStateSpace::StateType>()->copy(q_start);
+    goal->as<ob::ConstrainedStateSpace::StateType>()->copy(q_goal);
+    if (space_name != "projected") {
+      css->as<ob::AtlasStateSpace>()->anchorChart(start.get());
+      css->as<ob::AtlasStateSpace>()->anchorChart(goal.get());
+    }
+    ss.setStartAndGoalStates(start, goal);
+    ss.setPlanner(std::make_shared<og::RRTConnect>(csi));
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus status = ss.solve(time_limit);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("robot %s, %d joints, space %s, constraint: tool z vertical (co-dimension %u)\n",
+                model.name().c_str(), model.nq(), space_name.c_str(), constraint->getCoDimension());
+    std::printf("status: %s, planning time %.3f s\n", status.asString().c_str(), seconds);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) return 1;
+    ss.simplifySolution(1.0);
+    og::PathGeometric& path = ss.getSolutionPath();
+    path.interpolate();
+    // Independent check: tool axis angle from the vertical by forward kinematics.
+    KinematicData data(model);
+    double worst = 0.0;
+    bool valid = true;
+    for (size_t i = 0; i < path.getStateCount(); ++i) {
+      const double* x = planners::jointValues(*css, path.getState(i));
+      const VectorXd q = Eigen::Map<const VectorXd>(x, model.nq());
+      forwardKinematics(model, data, q);
+      const Vector3d z = data.X_BE.linear().col(2);
+      worst = std::max(worst, std::atan2(z.cross(vertical).norm(), z.dot(vertical)));
+      valid = valid && svc->isValidConfiguration(q);
+    }
+    std::printf("path: %zu states (interpolated), length %.3f (joint space, rad)\n",
+                path.getStateCount(), path.length());
+    std::printf("max constraint error along the path: %.2e rad (tolerance %.0e)\n", worst,
+                constraint->getTolerance());
+    std::printf("every state valid (limits, self collision, post): %s\n", valid ? "yes" : "NO");
+    return valid ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
