@@ -70,10 +70,6 @@ double toleranceRatio(const Vector6d& e, const Vector6d& tolerance) {
   return ratio;
 }
 
-}  // namespace
-
-namespace {
-
 /// The axis k left free when exactly one rotation weight is zero, else -1.
 int freeRotationAxis(const Vector6d& w) {
   if ((w.head<3>().array() == 0.0).count() != 1) return -1;
@@ -89,15 +85,10 @@ Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
   const Matrix3d& R_BG = target.X_BG.linear();
   const Vector6d w = target.effectiveWeights();
   Vector6d e;
-  if ((w.head<3>().array() == 0.0).all()) {  // orientation free: no rotation vector needed
-    e.head<3>().setZero();
-    e.tail<3>() = R_BG.transpose() * (target.X_BG.translation() - X_BE.translation());
-  } else {
-    const Vector6d e_B = poseError(X_BE, target.X_BG, 1.0);
-    e.head<3>() = R_BG.transpose() * e_B.head<3>();
-    e.tail<3>() = R_BG.transpose() * e_B.tail<3>();
-  }
+  e.tail<3>() = R_BG.transpose() * (target.X_BG.translation() - X_BE.translation());
+  e.head<3>().setZero();  // orientation free: no rotation vector needed
   const int free_axis = freeRotationAxis(w);
+  bool rotation_vector = !(w.head<3>().array() == 0.0).all();
   if (free_axis >= 0) {
     // Free rotation about the goal's axis k: the error is the swing alone, the rotation that
     // turns the tool's axis k, u, onto the goal's (u x e_k, of angle acos(u . e_k)), whatever
@@ -110,9 +101,13 @@ Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
     const double c = u[free_axis];
     if (s > 1e-12) {
       e.head<3>() = (std::atan2(s, c) / s) * axis;
+      rotation_vector = false;
     } else if (c > 0.0) {
-      e.head<3>().setZero();  // the axes coincide
-    }  // else u = -e_k: every swing axis is as good; keep the rotation vector's
+      rotation_vector = false;  // the axes coincide: no swing
+    }  // else u = -e_k: every swing axis is as good; take the rotation vector's
+  }
+  if (rotation_vector) {
+    e.head<3>() = R_BG.transpose() * poseError(X_BE, target.X_BG, 1.0).head<3>();
   }
   for (int k = 0; k < 6; ++k) {
     if (w[k] == 0.0) e[k] = 0.0;
