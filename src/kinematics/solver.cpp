@@ -35,29 +35,31 @@ bool wrapIntoLimits(const Variable& v, double& value) {
   return true;
 }
 
-/// y with A y = r for a symmetric positive definite 6 x 6 A, by Cholesky on fixed-size loops
-/// the compiler unrolls (a third of Eigen's generic LLT here). y = 0 if A is not positive
+/// y with A y = r for a symmetric positive definite M x M A, by Cholesky on fixed-size loops
+/// the compiler unrolls (for M = 6 a third of Eigen's generic LLT). y = 0 if A is not positive
 /// definite to working precision.
-Vector6d solveSpd6(Matrix6d A, const Vector6d& r) {
-  for (int j = 0; j < 6; ++j) {  // A = L L^T, L in the lower triangle
+template <int M>
+Eigen::Matrix<double, M, 1> solveSpd(Eigen::Matrix<double, M, M> A,
+                                     const Eigen::Matrix<double, M, 1>& r) {
+  for (int j = 0; j < M; ++j) {  // A = L L^T, L in the lower triangle
     double d = A(j, j);
     for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > 0.0)) return Vector6d::Zero();
+    if (!(d > 0.0)) return Eigen::Matrix<double, M, 1>::Zero();
     A(j, j) = std::sqrt(d);
     const double inverse = 1.0 / A(j, j);
-    for (int i = j + 1; i < 6; ++i) {
+    for (int i = j + 1; i < M; ++i) {
       double v = A(i, j);
       for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
       A(i, j) = v * inverse;
     }
   }
-  Vector6d y = r;
-  for (int i = 0; i < 6; ++i) {  // L z = r
+  Eigen::Matrix<double, M, 1> y = r;
+  for (int i = 0; i < M; ++i) {  // L z = r
     for (int k = 0; k < i; ++k) y[i] -= A(i, k) * y[k];
     y[i] /= A(i, i);
   }
-  for (int i = 5; i >= 0; --i) {  // L^T y = z
-    for (int k = i + 1; k < 6; ++k) y[i] -= A(k, i) * y[k];
+  for (int i = M - 1; i >= 0; --i) {  // L^T y = z
+    for (int k = i + 1; k < M; ++k) y[i] -= A(k, i) * y[k];
     y[i] /= A(i, i);
   }
   return y;
@@ -197,6 +199,24 @@ struct SolverInternals {
 
   /// The descent of localPhase(), clamped into the limits or free.
   bool descend(int& iterations, bool clamped) {
+    switch (constrained_axes) {
+      case 0: return true;  // nothing constrained: every pose is within tolerance
+      case 1: return descendOn<1>(iterations, clamped);
+      case 2: return descendOn<2>(iterations, clamped);
+      case 3: return descendOn<3>(iterations, clamped);
+      case 4: return descendOn<4>(iterations, clamped);
+      case 5: return descendOn<5>(iterations, clamped);
+      default: return descendOn<6>(iterations, clamped);
+    }
+  }
+
+  /// descend() on the M constrained components of the goal-frame error: the Jacobian's rows
+  /// and the damped system are M x n and M x M (a plane constrains one component, a position
+  /// three), the components left free take no part.
+  template <int M>
+  bool descendOn(int& iterations, bool clamped) {
+    using VectorM = Eigen::Matrix<double, M, 1>;
+    using MatrixM = Eigen::Matrix<double, M, M>;
     KinematicData& trial = ws.trial_;
     Vector6d e;
     Vector6d r = residual(data.X_BE, e);
@@ -206,51 +226,63 @@ struct SolverInternals {
     double lambda = 1e-3;
     const Matrix3d R_BG = target.X_BG.linear();
     const int n = model.nq();
-    // With unit weights the step is the same in the base frame as in the goal frame (a
-    // rotation of both sides), so the base-frame Jacobian serves as it is.
-    const bool unit_weights = (weights.array() == 1.0).all();
-    const Matrix6Xd& J = unit_weights ? data.J : ws.J_;
+    int rows[M] = {};  // the constrained components, in order
+    for (int k = 0, j = 0; k < 6 && j < M; ++k) {
+      if (weights[k] != 0.0) rows[j++] = k;
+    }
+    // With six unit weights the step is the same in the base frame as in the goal frame (a
+    // rotation of both sides), so the base-frame Jacobian serves as it is; otherwise ws.J_'s
+    // first M rows hold the weighted rows of the goal-frame Jacobian.
+    const bool base_frame = M == 6 && (weights.array() == 1.0).all();
+    const Matrix6Xd& J = base_frame ? data.J : ws.J_;
     bool jacobian_current = false;  // J is at ws.q_ (it stays so after a rejected step)
     for (int it = 0; it < options.local_iterations; ++it) {
       if (toleranceRatio(e, options.tolerance) <= 1.0) return true;
       ++iterations;
       if (!jacobian_current) {
         computeTipJacobian(model, data);
-        if (!unit_weights) {
+        if (!base_frame) {
           for (int i = 0; i < n; ++i) {
-            const Vector3d w = R_BG.transpose() * data.J.col(i).head<3>();
-            const Vector3d v = R_BG.transpose() * data.J.col(i).tail<3>();
-            ws.J_.col(i).head<3>() = w.cwiseProduct(weights.head<3>());
-            ws.J_.col(i).tail<3>() = v.cwiseProduct(weights.tail<3>());
+            for (int j = 0; j < M; ++j) {
+              const int k = rows[j];
+              ws.J_(j, i) =
+                  weights[k] * R_BG.col(k % 3).dot(data.J.col(i).template segment<3>(k < 3 ? 0 : 3));
+            }
           }
         }
         jacobian_current = true;
       }
-      Vector6d rhs = r;
-      if (unit_weights) {
-        rhs.head<3>() = R_BG * r.head<3>();
-        rhs.tail<3>() = R_BG * r.tail<3>();
+      VectorM rhs;
+      if (base_frame) {
+        Vector6d b;
+        b.head<3>() = R_BG * r.head<3>();
+        b.tail<3>() = R_BG * r.tail<3>();
+        rhs = b.template head<M>();
+      } else {
+        for (int j = 0; j < M; ++j) rhs[j] = r[rows[j]];
       }
       // Joints that the step would push through a limit are held there and the step is
       // solved again without them (an active set), so a limit does not stall the descent.
       ws.held_.setZero();
       for (int pass = 0; pass < 3; ++pass) {
-        Matrix6d A = Matrix6d::Zero();
+        MatrixM A = MatrixM::Zero();
         for (int i = 0; i < n; ++i) {  // J J^T as rank-one updates: fixed-size, unrolled
           if (ws.held_[i]) continue;
-          const Vector6d c = J.col(i);
+          const VectorM c = J.col(i).template head<M>();
           A.noalias() += c * c.transpose();
         }
         A.diagonal().array() += lambda;
-        const Vector6d y = solveSpd6(A, rhs);  // A is positive definite: lambda > 0
-        for (int i = 0; i < n; ++i) ws.dq_[i] = ws.held_[i] ? 0.0 : J.col(i).dot(y);
+        const VectorM y = solveSpd<M>(A, rhs);  // A is positive definite: lambda > 0
+        for (int i = 0; i < n; ++i) {
+          ws.dq_[i] = ws.held_[i] ? 0.0 : J.col(i).template head<M>().dot(y);
+        }
         if (!clamped) break;
         bool held = false;
         for (int i = 0; i < n; ++i) {
           const Variable& v = model.variable(i);
           const double next = ws.q_[i] + ws.dq_[i];
           if (!ws.held_[i] && v.bounded() && (next > v.limits.upper || next < v.limits.lower) &&
-              J.col(i).squaredNorm() > 0.0) {
+              J.col(i).template head<M>().squaredNorm() > 0.0) {
             ws.held_[i] = 1;
             held = true;
           }
@@ -289,6 +321,11 @@ struct SolverInternals {
   /// One attempt from ws.start_: the CCD phase, then the local phase. Leaves the attempt's
   /// configuration in ws.q_ and data at it.
   bool attempt(int& iterations) {
+    if (options.ccd_sweeps == 0) {  // the local phase alone: no CCD workspace to set up
+      ws.q_ = ws.start_;
+      forwardKinematics(model, data, ws.q_);
+      return localPhase(iterations);
+    }
     IkOptions ccd;
     ccd.method = options.ccd_method;
     ccd.sigma = options.sigma;
