@@ -61,6 +61,7 @@ struct IkInternals {
   const IkOptions& options;
   double kappa;
   bool weighted = !target.weights.isOnes();
+  bool orientation_free = target.position_only || (target.weights.head<3>().array() == 0.0).all();
 
   // ---- frames (Fig. 1's bookkeeping, with the recomputation of Sect. 5.1) ----
 
@@ -133,7 +134,15 @@ struct IkInternals {
     return v;
   }
 
-  Vector6d error() const { return measured(poseError(data.X_BE, target.X_BG, kappa)); }
+  Vector6d error() const {
+    if (orientation_free) {  // no rotation vector: measured() would zero it
+      Vector6d dx;
+      dx.head<3>().setZero();
+      dx.tail<3>() = kappa * (target.X_BG.translation() - data.X_BE.translation());
+      return measured(dx);
+    }
+    return measured(poseError(data.X_BE, target.X_BG, kappa));
+  }
 
   double cost() const { return 0.5 * error().squaredNorm(); }
 
