@@ -142,6 +142,27 @@ std::string runRegime(std::vector<Method> methods, int samples, double perturbat
       x = x.cwiseMax(model.lowerLimits()).cwiseMin(model.upperLimits());
       perturbed.push_back(x);
     }
+    // The mean time: the median over `kRounds` rounds, each timing the whole set with one
+    // clock pair, the methods interleaved round by round (a machine's drift and bursts of
+    // other work then fall on every method alike).
+    constexpr int kRounds = 7;
+    std::vector<std::vector<double>> round_means(methods.size());
+    std::vector<VectorXd> xs = perturbed;
+    long sink = 0;
+    for (int round = 0; round < kRounds; ++round) {
+      for (size_t m = 0; m < methods.size(); ++m) {
+        c.setProjectionOptions(methods[m].options);
+        for (size_t k = 0; k < xs.size(); ++k) xs[k] = perturbed[k];  // no allocation
+        const auto t0 = std::chrono::steady_clock::now();
+        for (VectorXd& x : xs) {
+          sink += methods[m].newton ? c.ompl::base::Constraint::project(x) : c.project(x);
+        }
+        const auto t1 = std::chrono::steady_clock::now();
+        round_means[m].push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() /
+                                 static_cast<double>(xs.size()));
+      }
+    }
+    if (sink < 0) std::cerr << sink;  // keeps the calls
     std::vector<double> mean_time(methods.size(), 0.0);
     std::vector<double> success_rate(methods.size(), 0.0);
     for (size_t m = 0; m < methods.size(); ++m) {
@@ -160,9 +181,8 @@ std::string runRegime(std::vector<Method> methods, int samples, double perturbat
           corrections.push_back((x - start).norm() / (uniform ? 1.0 : perturbation));
         }
       }
-      double sum = 0.0;
-      for (double t : times) sum += t;
-      mean_time[m] = sum / static_cast<double>(times.size());
+      mean_time[m] = median(round_means[m]);
+      const double sum = mean_time[m] * static_cast<double>(times.size());
       success_rate[m] = 100.0 * successes / static_cast<double>(perturbed.size());
       char line[512];
       std::snprintf(line, sizeof line,
@@ -259,8 +279,10 @@ int main(int argc, char** argv) {
           "*success*: `isSatisfied()` (`||f|| <= tolerance`, the orientation not flipped) and "
           "inside the joint limits afterwards; *OMPL says true*: what `project()` returned "
           "(Newton ignores the limits and can converge to the flipped orientation). "
-          "*time per success*: the total time over the successes. One thread, Release build, "
-          "a shared 2-core machine: times vary by some 20 % between runs.\n\n"
+          "*mean time*: the median over 7 rounds of the mean over all states, each round "
+          "timing every method on the whole set in turn; *median time*: of single calls, in "
+          "a first pass that also judges success; *time per success*: the mean time times "
+          "the states over the successes. One thread, Release build, a shared 2-core machine.\n\n"
        << "samples " << samples << " per constraint and regime, seed " << seed << ", tolerance "
        << ompl::magic::CONSTRAINT_PROJECTION_TOLERANCE << ", max iterations "
        << ompl::magic::CONSTRAINT_PROJECTION_MAX_ITERATIONS << "\n\n";
