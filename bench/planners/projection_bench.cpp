@@ -251,9 +251,14 @@ int main(int argc, char** argv) {
   ompl::RNG::setSeed(seed);
   ProjectionOptions ccd_only;
   ccd_only.method = ProjectionMethod::kCcd;
-  ProjectionOptions ccd_then_local;  // the default
+  ProjectionOptions local_only;
+  local_only.method = ProjectionMethod::kCcdThenLocal;
+  local_only.ccd_sweeps = 0;
+  ProjectionOptions ccd_then_local;
+  ccd_then_local.method = ProjectionMethod::kCcdThenLocal;
   std::vector<Method> methods = {
-      {"cyclik default for the constraint", ccd_then_local, false},
+      {"cyclik default (local, N-CCD where it stalls)", ProjectionOptions{}, false},
+      {"local phase only (no N-CCD)", local_only, false},
       {"N-CCD sweeps only", ccd_only, false},
       {"N-CCD then local (solve, 1 attempt)", ccd_then_local, false},
   };
@@ -267,13 +272,14 @@ int main(int argc, char** argv) {
       methods.push_back({"CCD + local " + item, o, false});
     }
   }
-  methods.push_back({"OMPL Newton (Constraint::project)", ccd_then_local, true});
+  methods.push_back({"OMPL Newton (Constraint::project)", ProjectionOptions{}, true});
   std::ostringstream text;
   text << "# Constraint projection: cyclik's CCD against OMPL's Newton projection\n\n"
        << "Written by `bench/planners/projection_bench` (run by `scripts/benchmarks`). Each "
           "constraint of `cyclik::planners` (planners/include/cyclik/planners/constraints.hpp) "
-          "projects the same states with its own `project()` (the default options for that "
-          "constraint, N-CCD alone, N-CCD then the local phase) and with OMPL's default "
+          "projects the same states with its own `project()` (its default: the local phase, "
+          "then N-CCD and the local phase where that stalls; the local phase alone; N-CCD "
+          "alone; N-CCD then the local phase) and with OMPL's default "
           "`ompl::base::Constraint::project` (undamped pseudo-inverse Newton) on the same "
           "function, the same analytic Jacobian, the same tolerance and iteration cap. "
           "*success*: `isSatisfied()` (`||f|| <= tolerance`, the orientation not flipped) and "

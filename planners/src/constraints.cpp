@@ -189,6 +189,17 @@ bool KinematicConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const {
     options.ccd_sweeps = projection_.ccd_sweeps;
     options.handover = projection_.handover;
     options.local_iterations = projection_.local_iterations;
+    if (projection_.method == ProjectionMethod::kLocalThenCcd) {
+      SolveOptions local = options;
+      local.ccd_sweeps = 0;
+      solve(model_, s->data, s->solver, target_, x, local, s->result);
+      if (s->result.status == IkStatus::kSuccess && withinLimits(model_, s->result.q) &&
+          taskSatisfied(s->data.X_BE)) {
+        x = s->result.q;
+        return true;
+      }
+      // The local phase stalled (a local minimum, a limit): N-CCD from the same state.
+    }
     solve(model_, s->data, s->solver, target_, x, options, s->result);
   }
   x = s->result.q;
@@ -325,9 +336,6 @@ LineConstraint::LineConstraint(const KinematicModel& model, const Vector3d& poin
       p0_(point) {
   checkPoint(point, "line point");
   normalBasis(direction.normalized(), g1_, g2_);
-  ProjectionOptions o;
-  o.ccd_sweeps = 0;  // faster and the smaller correction here (docs/benchmarks/projection.md)
-  setProjectionOptions(o);
 }
 
 void LineConstraint::poseFunction(const Isometry3d& X_BE, Eigen::Ref<Eigen::VectorXd> out) const {

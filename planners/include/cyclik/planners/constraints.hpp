@@ -2,8 +2,9 @@
 
 /// Task constraints for OMPL's constrained planning (ProjectedStateSpace, AtlasStateSpace,
 /// TangentBundleStateSpace) on a cyclik KinematicModel: each is an ompl::base::Constraint with
-/// an analytic Jacobian (from computeFrameJacobian()) whose project() is cyclik's CCD IK, one
-/// attempt from the given state, so the correction is small and never leaves the joint limits.
+/// an analytic Jacobian (from computeFrameJacobian()) whose project() is cyclik's IK, one
+/// attempt from the given state (damped least squares, and N-CCD where that stalls; see
+/// ProjectionOptions), so the correction is small and never leaves the joint limits.
 ///
 /// The ambient space is the model's joint space (JointStateSpace: nq contiguous doubles, in the
 /// model's order and units). The constrained frame is the model's tip frame E; poses are in the
@@ -40,25 +41,31 @@ enum class ProjectionMethod {
   /// N-CCD sweeps (solveIk()) from the state until the constraint holds, at most
   /// getMaxIterations() sweeps.
   kCcd,
-  /// solve() with one attempt and no restarts: an N-CCD phase, then damped least squares that
-  /// keeps to the limits (faster to tight tolerances).
+  /// solve() with one attempt and no restarts: an N-CCD phase while the state is far from the
+  /// constraint (beyond `handover`), then damped least squares that keeps to the limits
+  /// (faster to tight tolerances).
   kCcdThenLocal,
+  /// The damped least-squares phase alone from the state (the smallest correction); where it
+  /// stalls (a local minimum, a limit), kCcdThenLocal from the same state.
+  kLocalThenCcd,
 };
 
-/// Options of project(). The default, measured in bench/planners/projection_bench
-/// (docs/benchmarks/projection.md): solve() with one attempt, whose N-CCD phase runs while the
-/// state is far from the constraint (beyond `handover`) and whose damped least-squares phase,
-/// kept inside the limits, converges to the tolerance; the LineConstraint skips the CCD phase
-/// (ccd_sweeps = 0), faster there. N-CCD alone (kCcd) is as fast or faster for the axis and plane
-/// constraints but makes corrections several times larger than the perturbation.
+/// Options of project(). The default, kLocalThenCcd, measured best in
+/// bench/planners/projection_bench (docs/benchmarks/projection.md) for all five constraints:
+/// from states near the constraint (OMPL's geodesic steps) the local phase converges in one or
+/// two steps and an N-CCD phase would only move joints one by one; from states uniform in the
+/// limits (what ProjectedStateSampler projects) it makes corrections several times smaller than
+/// N-CCD first (N-CCD corrects joint by joint, far from the least correction), and N-CCD then
+/// rescues the few states where the local phase stalls, so that no state is lost.
 struct ProjectionOptions {
-  ProjectionMethod method = ProjectionMethod::kCcdThenLocal;
+  ProjectionMethod method = ProjectionMethod::kLocalThenCcd;
   /// kappa of N-CCD's position/orientation weighting through sigma (IkOptions::sigma).
   double sigma = 0.15;
-  /// kCcdThenLocal: CCD sweeps before the local phase and local iterations.
+  /// kCcdThenLocal and kLocalThenCcd's rescue: CCD sweeps before the local phase.
   int ccd_sweeps = 3;
-  /// kCcdThenLocal: the CCD phase hands over once within [orientation (rad), position (m)].
+  /// The CCD phase hands over to the local phase once within [orientation (rad), position (m)].
   Eigen::Vector2d handover = Eigen::Vector2d(0.2, 0.02);
+  /// Local iterations (damped least squares) of each solve.
   int local_iterations = 30;
 };
 
