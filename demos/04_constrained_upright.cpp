@@ -6,11 +6,14 @@
 // A single 7-axis arm (default models/lwa3.urdf, run from the repository root) carries a full
 // cup: its tool z axis stays vertical (up; lwa3's tool0 z points back along the last link, so
 // the hand points down; free rotation about the vertical) while it moves from one side of a post to
-// the other, over it. The constraint is cyclik::planners::AxisConstraint (analytic Jacobian, CCD
-// projection) on OMPL's ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace); the
-// states are checked by cyclik's validity checker (limits, self collision, the post). Prints the
-// planning time, the path length, and the largest constraint error (the tool axis' angle from the
-// vertical, measured with forward kinematics) along the simplified and interpolated path.
+// the other, 10 cm below the post's top, so that the arm has to go around it (the direct motion
+// on the constraint is blocked, which the demo checks and prints). The goal configuration is the
+// IK solution nearest to the start, on the start's branch. The constraint is
+// cyclik::planners::AxisConstraint (analytic Jacobian, cyclik's projection) on OMPL's
+// ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace); the states are checked by
+// cyclik's validity checker (limits, self collision, the post). Prints the planning time, the
+// path length, and the largest constraint error (the tool axis' angle from the vertical,
+// measured with forward kinematics) along the simplified and interpolated path.
 
 #include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/ScopedState.h>
@@ -52,9 +55,10 @@ const char* const kUsage =
     "  --down   hold the tool z axis down instead of up\n";
 
 /// A collision-free configuration with the tool at p, its z axis up (`down` false) or down (any
-/// rotation about it).
+/// rotation about it): the solution nearest to `near` that the solve finds.
 bool uprightConfiguration(const KinematicModel& model, const planners::StateValidityChecker& svc,
-                          const Vector3d& p, bool down, std::uint64_t seed, VectorXd& q) {
+                          const Vector3d& p, bool down, std::uint64_t seed, const VectorXd& near,
+                          VectorXd& q) {
   Isometry3d X = Isometry3d::Identity();
   if (down) X.linear() = Eigen::AngleAxisd(M_PI, Vector3d::UnitX()).toRotationMatrix();
   X.translation() = p;
@@ -63,8 +67,8 @@ bool uprightConfiguration(const KinematicModel& model, const planners::StateVali
   SolverWorkspace workspace(model);
   SolveOptions options;
   options.timeout = 10.0;  // the attempt cap ends the solve: the same seed, the same result
-  options.preference = SolvePreference::kFirst;
-  VectorXd seed_q = VectorXd::Zero(model.nq());
+  options.preference = SolvePreference::kNearestToSeed;
+  VectorXd seed_q = near;
   Rng rng(seed);
   for (int attempt = 0; attempt < 50; ++attempt) {
     if (attempt > 0) randomConfiguration(model, rng, seed_q);
@@ -146,8 +150,11 @@ int main(int argc, char** argv) {
     css->setup();
 
     VectorXd q_start, q_goal;
-    if (!uprightConfiguration(model, *svc, Vector3d(0.5, -0.3, 0.8), down, seed, q_start) ||
-        !uprightConfiguration(model, *svc, Vector3d(0.5, 0.3, 0.8), down, seed + 100, q_goal)) {
+    // The start from the zero configuration, the goal nearest to the start (one IK branch).
+    if (!uprightConfiguration(model, *svc, Vector3d(0.5, -0.3, 0.6), down, seed,
+                              VectorXd::Zero(model.nq()), q_start) ||
+        !uprightConfiguration(model, *svc, Vector3d(0.5, 0.3, 0.6), down, seed + 100, q_start,
+                              q_goal)) {
       std::fprintf(stderr, "error: no collision-free upright start or goal configuration\n");
       return 1;
     }
@@ -161,6 +168,8 @@ int main(int argc, char** argv) {
     }
     ss.setStartAndGoalStates(start, goal);
     ss.setPlanner(std::make_shared<og::RRTConnect>(csi));
+    // Whether the direct motion on the constraint (the geodesic from start to goal) is free.
+    const bool direct = csi->checkMotion(start.get(), goal.get());
 
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = ss.solve(time_limit);
@@ -168,6 +177,8 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("robot %s, %d joints, space %s, constraint: tool z vertical (co-dimension %u)\n",
                 model.name().c_str(), model.nq(), space_name.c_str(), constraint->getCoDimension());
+    std::printf("direct motion on the constraint from start to goal: %s\n",
+                direct ? "free" : "blocked (the post, a limit or the manifold)");
     std::printf("status: %s, planning time %.3f s\n", status.asString().c_str(), seconds);
     if (status != ob::PlannerStatus::EXACT_SOLUTION) return 1;
     ss.simplifySolution(1.0);
