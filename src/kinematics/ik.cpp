@@ -43,7 +43,7 @@ double admissibleValue(const Variable& v, double value, bool wrap) {
 
 bool converged(const Isometry3d& X_BE, const IkTarget& target, const IkOptions& options,
                double& position_error, double& orientation_error) {
-  const Vector6d e = targetError(X_BE, target);
+  const Vector6d e = goalFrameError(X_BE, target);
   orientation_error = e.head<3>().norm();
   position_error = e.tail<3>().norm();
   return position_error <= options.position_tolerance &&
@@ -61,7 +61,6 @@ struct IkInternals {
   const IkOptions& options;
   double kappa;
   bool weighted = !target.weights.isOnes();
-  bool orientation_free = target.position_only || (target.weights.head<3>().array() == 0.0).all();
 
   // ---- frames (Fig. 1's bookkeeping, with the recomputation of Sect. 5.1) ----
 
@@ -135,13 +134,18 @@ struct IkInternals {
   }
 
   Vector6d error() const {
-    if (orientation_free) {  // no rotation vector: measured() would zero it
+    if (weighted) {  // in the goal frame, as convergence is judged (a free axis: the swing)
+      Vector6d e = goalFrameError(data.X_BE, target);
+      e.tail<3>() *= kappa;
+      return e.cwiseProduct(target.effectiveWeights());
+    }
+    if (target.position_only) {  // no rotation vector: measured() would zero it
       Vector6d dx;
       dx.head<3>().setZero();
       dx.tail<3>() = kappa * (target.X_BG.translation() - data.X_BE.translation());
-      return measured(dx);
+      return dx;
     }
-    return measured(poseError(data.X_BE, target.X_BG, kappa));
+    return poseError(data.X_BE, target.X_BG, kappa);
   }
 
   double cost() const { return 0.5 * error().squaredNorm(); }
@@ -607,19 +611,46 @@ IkResult solveIk(const KinematicModel& model, KinematicData& data, IkWorkspace& 
   return result;
 }
 
-Vector6d targetError(const Isometry3d& X_BE, const IkTarget& target) {
+namespace {
+
+/// The axis k left free when exactly one rotation weight is zero, else -1.
+int freeRotationAxis(const Vector6d& w) {
+  if ((w.head<3>().array() == 0.0).count() != 1) return -1;
+  for (int k = 0; k < 3; ++k) {
+    if (w[k] == 0.0) return k;
+  }
+  return -1;
+}
+
+}  // namespace
+
+Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
+  const Matrix3d& R_BG = target.X_BG.linear();
   const Vector6d w = target.effectiveWeights();
   Vector6d e;
-  if ((w.head<3>().array() == 0.0).all()) {  // orientation free: no rotation vector needed
-    e.head<3>().setZero();
-    e.tail<3>() = target.X_BG.translation() - X_BE.translation();
-  } else {
-    e = poseError(X_BE, target.X_BG, 1.0);
+  e.tail<3>() = R_BG.transpose() * (target.X_BG.translation() - X_BE.translation());
+  e.head<3>().setZero();  // orientation free: no rotation vector needed
+  const int free_axis = freeRotationAxis(w);
+  bool rotation_vector = !(w.head<3>().array() == 0.0).all();
+  if (free_axis >= 0) {
+    // Free rotation about the goal's axis k: the error is the swing alone, the rotation that
+    // turns the tool's axis k, u, onto the goal's (u x e_k, of angle acos(u . e_k)), whatever
+    // the turn about the axis. The rotation vector of the whole rotation would mix that turn
+    // into its other two components.
+    const Matrix3d R_GE = R_BG.transpose() * X_BE.linear();
+    const Vector3d u = R_GE.col(free_axis);
+    const Vector3d axis = u.cross(Vector3d::Unit(free_axis));
+    const double s = axis.norm();
+    const double c = u[free_axis];
+    if (s > 1e-12) {
+      e.head<3>() = (std::atan2(s, c) / s) * axis;
+      rotation_vector = false;
+    } else if (c > 0.0) {
+      rotation_vector = false;  // the axes coincide: no swing
+    }  // else u = -e_k: every swing axis is as good; take the rotation vector's
   }
-  if (!target.weights.isOnes()) {
-    const Matrix3d& R_BG = target.X_BG.linear();
-    e.head<3>() = (R_BG.transpose() * e.head<3>()).eval();
-    e.tail<3>() = (R_BG.transpose() * e.tail<3>()).eval();
+  if (rotation_vector) {
+    e.head<3>() = R_BG.transpose() * poseError(X_BE, target.X_BG, 1.0).head<3>();
   }
   for (int k = 0; k < 6; ++k) {
     if (w[k] == 0.0) e[k] = 0.0;

@@ -72,50 +72,7 @@ double toleranceRatio(const Vector6d& e, const Vector6d& tolerance) {
   return ratio;
 }
 
-/// The axis k left free when exactly one rotation weight is zero, else -1.
-int freeRotationAxis(const Vector6d& w) {
-  if ((w.head<3>().array() == 0.0).count() != 1) return -1;
-  for (int k = 0; k < 3; ++k) {
-    if (w[k] == 0.0) return k;
-  }
-  return -1;
-}
-
 }  // namespace
-
-Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target) {
-  const Matrix3d& R_BG = target.X_BG.linear();
-  const Vector6d w = target.effectiveWeights();
-  Vector6d e;
-  e.tail<3>() = R_BG.transpose() * (target.X_BG.translation() - X_BE.translation());
-  e.head<3>().setZero();  // orientation free: no rotation vector needed
-  const int free_axis = freeRotationAxis(w);
-  bool rotation_vector = !(w.head<3>().array() == 0.0).all();
-  if (free_axis >= 0) {
-    // Free rotation about the goal's axis k: the error is the swing alone, the rotation that
-    // turns the tool's axis k, u, onto the goal's (u x e_k, of angle acos(u . e_k)), whatever
-    // the turn about the axis. The rotation vector of the whole rotation would mix that turn
-    // into its other two components.
-    const Matrix3d R_GE = R_BG.transpose() * X_BE.linear();
-    const Vector3d u = R_GE.col(free_axis);
-    const Vector3d axis = u.cross(Vector3d::Unit(free_axis));
-    const double s = axis.norm();
-    const double c = u[free_axis];
-    if (s > 1e-12) {
-      e.head<3>() = (std::atan2(s, c) / s) * axis;
-      rotation_vector = false;
-    } else if (c > 0.0) {
-      rotation_vector = false;  // the axes coincide: no swing
-    }  // else u = -e_k: every swing axis is as good; take the rotation vector's
-  }
-  if (rotation_vector) {
-    e.head<3>() = R_BG.transpose() * poseError(X_BE, target.X_BG, 1.0).head<3>();
-  }
-  for (int k = 0; k < 6; ++k) {
-    if (w[k] == 0.0) e[k] = 0.0;
-  }
-  return e;
-}
 
 bool withinTolerance(const Isometry3d& X_BE, const IkTarget& target, const Vector6d& tolerance) {
   return toleranceRatio(goalFrameError(X_BE, target), tolerance) <= 1.0;

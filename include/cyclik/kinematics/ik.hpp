@@ -77,7 +77,10 @@ struct IkTarget {
 
 /// The error of X_BE against the target in the goal frame G, [rotation; position], with the
 /// components the target leaves free (weight 0) set to zero; rad and m, unweighted otherwise.
-Vector6d targetError(const Isometry3d& X_BE, const IkTarget& target);
+/// With one free rotation axis k (IkTarget::poseWithFreeAxis) the rotation part is the swing
+/// alone: the rotation turning the tool's axis k onto the goal's, whatever the turn about it.
+/// Every method and solve() judge convergence on it.
+Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target);
 
 /// Options of one IK attempt. The defaults are the paper's experiment (Sect. 6): 100 iterations,
 /// 0.05 m and 5 degrees, sigma = 0.15.

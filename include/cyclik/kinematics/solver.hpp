@@ -85,11 +85,7 @@ int solveMany(const KinematicModel& model, KinematicData& data, SolverWorkspace&
               const IkTarget& target, const Eigen::Ref<const VectorXd>& seed,
               const SolveOptions& options, int max_solutions, std::vector<VectorXd>& solutions);
 
-/// The goal-frame error of X_BE against the target, [rotation; position] (free axes zero), as
-/// solve() judges it.
-Vector6d goalFrameError(const Isometry3d& X_BE, const IkTarget& target);
-
-/// True if every constrained component of goalFrameError() is within `tolerance`.
+/// True if every constrained component of goalFrameError() (ik.hpp) is within `tolerance`.
 bool withinTolerance(const Isometry3d& X_BE, const IkTarget& target, const Vector6d& tolerance);
 
 /// Joint-space distance (max-norm; continuous joints modulo 2 pi).
