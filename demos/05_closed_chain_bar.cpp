@@ -4,14 +4,16 @@
 //                       [--seed N]
 //
 // The two-arm model (default models/dual_arm.urdf, run from the repository root) holds a
-// 0.3 m bar between its tools, which face each other, and moves it from in front of the torso to
-// a place higher up, turned by 30 degrees about the vertical, beside a box on the table. The
+// 0.3 m bar between its tools, which face each other, and carries it from in front of a box on
+// the table, just above the box's top, to behind the box and lower: the bar has to go over the
+// box (the direct motion on the constraint is blocked by the bar against the box; the arms
+// alone would pass beside it), which the demo checks and prints. The
 // closed chain is one serial chain from the left tool through the torso to the right tool
 // (UrdfChain{"left_tool", "right_tool"}); the constraint keeps the right tool's pose in the left
 // tool's frame (cyclik::planners::ClosedChainConstraint: analytic Jacobian, CCD projection) on
 // OMPL's ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace). The validity
 // checker sees both arms, the torso and the box in the URDF root frame (the collision model of
-// such a chain is anchored there). The bar itself is not a collision body.
+// such a chain is anchored there). The bar is a collision body of the left tool.
 //
 // Prints the planning time, the path length and the largest closed-chain error along the
 // simplified and interpolated path, measured independently with the two single-arm models
@@ -44,6 +46,7 @@
 #include "cyclik/planners/constraints.hpp"
 #include "cyclik/planners/joint_state_space.hpp"
 #include "cyclik/planners/state_validity_checker.hpp"
+#include "cyclik/urdf/urdf_collision.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 
 namespace ob = ompl::base;
@@ -162,7 +165,26 @@ int main(int argc, char** argv) {
     const KinematicModel chain = loadUrdfModel(urdf, {"left_tool", "right_tool"});
     const KinematicModel left = loadUrdfModel(urdf, {"base_link", "left_tool"});
     const KinematicModel right = loadUrdfModel(urdf, {"base_link", "right_tool"});
-    auto collision = std::make_shared<const CollisionModel>(loadCollisionModel(urdf, chain));
+    // The bar is a body of the left tool (a cylinder along its z axis towards the right tool,
+    // 1 cm clear of both tools' spheres), so that the validity checker sees it against the
+    // table, the box and both arms.
+    RobotGeometry geometry = loadUrdfGeometry(urdf, chain);
+    bool has_left_tool = false;
+    for (LinkGeometry& link : geometry.links) {
+      if (link.link != "left_tool") continue;
+      GeometryElement bar;
+      bar.index = static_cast<int>(link.elements.size());
+      bar.name = "bar";
+      bar.shape = ShapeDescription::cylinder(0.02, 2.0 * kHalfBar - 0.08);
+      bar.X_LG.translation() = Vector3d(0.0, 0.0, kHalfBar);
+      link.elements.push_back(bar);
+      has_left_tool = true;
+    }
+    if (!has_left_tool) {
+      std::fprintf(stderr, "error: %s: no link 'left_tool' to hold the bar\n", urdf.c_str());
+      return 1;
+    }
+    auto collision = std::make_shared<const CollisionModel>(buildCollisionModel(chain, geometry));
     // A table in front of the robot and a box on it, in the URDF root frame.
     CollisionWorld world;
     Isometry3d X = Isometry3d::Identity();
@@ -192,21 +214,25 @@ int main(int argc, char** argv) {
       return 1;
     }
     auto constraint = planners::ClosedChainConstraint::atConfiguration(chain, q_start);
-    // The goal by continuation: the bar raised in five steps, then moved and turned in five,
-    // each IK starting from the last solution, so that the arms keep their posture (the same
-    // branch of the closed chain).
-    const Vector3d c0(0.45, 0.0, 1.15), c1(0.55, 0.05, 1.45);
-    const double yaw1 = 30.0 * M_PI / 180.0;
+    // The goal by continuation: the bar raised clear of the box, carried over it and lowered
+    // behind it, each IK starting from the last solution, so that the arms keep their posture
+    // (the same branch of the closed chain).
+    const Vector3d c0(0.45, 0.0, 1.15);
+    const Vector3d waypoints[] = {{0.45, 0.0, 1.35}, {0.75, 0.0, 1.35}, {0.75, 0.0, 1.05}};
     q_goal = q_start;
     bool reached = true;
-    const Vector3d up(c0.x(), c0.y(), c1.z());  // raise it first, clear of the box
-    for (int k = 1; k <= 10 && reached; ++k) {
-      const double t = k <= 5 ? k / 5.0 : (k - 5) / 5.0;
-      const Vector3d c = k <= 5 ? Vector3d(c0 + t * (up - c0)) : Vector3d(up + t * (c1 - up));
-      VectorXd next;
-      reached = holdBar(chain, left, right, select, c, k <= 5 ? 0.0 : t * yaw1, q_goal,
-                        seed + 1000 + static_cast<std::uint64_t>(k), next);
-      if (reached) q_goal = next;
+    Vector3d from = c0;
+    std::uint64_t step = 0;
+    for (int w = 0; w < 3 && reached; ++w) {
+      for (int k = 1; k <= 5 && reached; ++k) {
+        const double t = k / 5.0;
+        const Vector3d c = from + t * (waypoints[w] - from);
+        VectorXd next;
+        reached = holdBar(chain, left, right, select, c, 0.0, q_goal,
+                          seed + 1000 + ++step, next);
+        if (reached) q_goal = next;
+      }
+      from = waypoints[w];
     }
     if (!reached || !constraint->project(q_goal) || !select.isValidConfiguration(q_goal)) {
       std::fprintf(stderr, "error: no collision-free goal configuration holding the bar\n");
@@ -238,6 +264,8 @@ int main(int argc, char** argv) {
     }
     ss.setStartAndGoalStates(start, goal);
     ss.setPlanner(std::make_shared<og::RRTConnect>(csi));
+    // Whether the direct motion on the constraint (the geodesic from start to goal) is free.
+    const bool direct = csi->checkMotion(start.get(), goal.get());
 
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = ss.solve(time_limit);
@@ -247,6 +275,8 @@ int main(int argc, char** argv) {
         "two arms %s: %d joints on the tool-to-tool chain, space %s, closed chain "
         "(co-dimension %u)\n",
         chain.name().c_str(), chain.nq(), space_name.c_str(), constraint->getCoDimension());
+    std::printf("direct motion on the constraint from start to goal: %s\n",
+                direct ? "free" : "blocked (the box, a limit or the manifold)");
     std::printf("status: %s, planning time %.3f s\n", status.asString().c_str(), seconds);
     if (status != ob::PlannerStatus::EXACT_SOLUTION) return 1;
     ss.simplifySolution(2.0);
@@ -282,7 +312,8 @@ int main(int argc, char** argv) {
                 path.getStateCount(), path.length());
     std::printf("max closed-chain error along the path: %.2e rad, %.2e m (tolerance %.0e)\n",
                 worst_angle, worst_distance, constraint->getTolerance());
-    std::printf("every state valid (limits, both arms, table, box): %s\n", valid ? "yes" : "NO");
+    std::printf("every state valid (limits, both arms, the bar, table, box): %s\n",
+                valid ? "yes" : "NO");
     return valid ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
