@@ -10,7 +10,7 @@
 // alone would pass beside it), which the demo checks and prints. The
 // closed chain is one serial chain from the left tool through the torso to the right tool
 // (UrdfChain{"left_tool", "right_tool"}); the constraint keeps the right tool's pose in the left
-// tool's frame (cyclik::planners::ClosedChainConstraint: analytic Jacobian, CCD projection) on
+// tool's frame (cyclik::planners::ClosedChainConstraint: analytic Jacobian, cyclik projection) on
 // OMPL's ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace). The validity
 // checker sees both arms, the torso and the box in the URDF root frame (the collision model of
 // such a chain is anchored there). The bar is a collision body of the left tool.
