@@ -1,4 +1,4 @@
-// CCD projection (cyclik::planners constraints) against OMPL's default Newton projection
+// cyclik's projection (cyclik::planners constraints) against OMPL's default Newton projection
 // (ompl::base::Constraint::project of the base class: the same function, the same analytic
 // Jacobian, the same tolerance and iteration cap) on the same perturbed states.
 //
@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
   }
   methods.push_back({"OMPL Newton (Constraint::project)", ProjectionOptions{}, true});
   std::ostringstream text;
-  text << "# Constraint projection: cyclik's CCD against OMPL's Newton projection\n\n"
+  text << "# Constraint projection: cyclik's projection against OMPL's Newton projection\n\n"
        << "Written by `bench/planners/projection_bench` (run by `scripts/benchmarks`). Each "
           "constraint of `cyclik::planners` (planners/include/cyclik/planners/constraints.hpp) "
           "projects the same states with its own `project()` (its default: the local phase, "

@@ -1,4 +1,4 @@
-// The CCD constraint projectors: analytic Jacobians against finite differences, projection
+// The constraint projectors: analytic Jacobians against finite differences, projection
 // from perturbed states (satisfied, inside the limits, a small correction, checked with FK
 // independently of the constraint's own function), failure when the constraint cannot hold,
 // and short plans on ProjectedStateSpace, AtlasStateSpace and TangentBundleStateSpace whose
@@ -257,6 +257,52 @@ TEST_P(ConstraintTest, ProjectionFromPerturbedStatesIsSatisfiedInLimitsAndSmall)
   EXPECT_LE(ratios.back(), 25.0) << c().name;
   std::printf("  %-13s projections %d/%d, |correction| / |perturbation| median %.2f, max %.2f\n",
               c().name.c_str(), successes, trials, median, ratios.back());
+}
+
+TEST_P(ConstraintTest, DefaultProjectionIsTheLocalPhaseThenNccdWhereItStalls) {
+  // kLocalThenCcd from states uniform in the limits: where the local phase alone reaches the
+  // constraint the default returns exactly its result; where it does not, the default succeeds
+  // whenever N-CCD then the local phase does from the same state.
+  KinematicConstraint& k = *c().constraint;
+  const KinematicModel& model = *c().model;
+  const ProjectionOptions defaults = k.projectionOptions();
+  ASSERT_EQ(defaults.method, ProjectionMethod::kLocalThenCcd);
+  ProjectionOptions local = defaults;
+  local.method = ProjectionMethod::kCcdThenLocal;
+  local.ccd_sweeps = 0;
+  ProjectionOptions ccd_then_local = defaults;
+  ccd_then_local.method = ProjectionMethod::kCcdThenLocal;
+  Rng rng(17);
+  int rescued = 0, successes = 0;
+  const int states = 150;
+  for (int s = 0; s < states; ++s) {
+    const VectorXd start = randomConfiguration(model, rng);
+    VectorXd x_local = start, x_ccd = start, x = start;
+    k.setProjectionOptions(local);
+    const bool ok_local = k.project(x_local);
+    k.setProjectionOptions(ccd_then_local);
+    const bool ok_ccd = k.project(x_ccd);
+    k.setProjectionOptions(defaults);
+    const bool ok = k.project(x);
+    if (ok_local) {
+      EXPECT_TRUE(ok) << c().name << " state " << s;
+      EXPECT_EQ(x, x_local) << c().name << " state " << s;
+    } else if (ok_ccd) {
+      EXPECT_TRUE(ok) << c().name << " state " << s;
+      EXPECT_EQ(x, x_ccd) << c().name << " state " << s;
+      ++rescued;
+    }
+    if (ok) {
+      ++successes;
+      EXPECT_LE(c().error(x), c().limit) << c().name << " state " << s;
+      EXPECT_TRUE(withinLimits(model, x, 1e-12)) << c().name << " state " << s;
+    }
+  }
+  k.setProjectionOptions(defaults);
+  EXPECT_GE(successes, states * 95 / 100) << c().name;
+  std::printf("  %-13s default projection of %d uniform states: %d succeed, %d of them rescued by "
+              "N-CCD\n",
+              c().name.c_str(), states, successes, rescued);
 }
 
 TEST_P(ConstraintTest, ProjectionIsThreadSafe) {

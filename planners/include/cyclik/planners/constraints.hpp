@@ -69,7 +69,7 @@ struct ProjectionOptions {
   int local_iterations = 30;
 };
 
-/// The common part: FK-based function and Jacobian of the tip pose, CCD projection.
+/// The common part: FK-based function and Jacobian of the tip pose, IK projection.
 class KinematicConstraint : public ompl::base::Constraint {
  public:
   ~KinematicConstraint() override;
@@ -92,7 +92,7 @@ class KinematicConstraint : public ompl::base::Constraint {
   /// The analytic Jacobian df/dx (coDimension() x nq).
   void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
                 Eigen::Ref<Eigen::MatrixXd> out) const override;
-  /// CCD projection from x (see the file comment); x is replaced by the result also when it
+  /// The projection from x (see ProjectionOptions); x is replaced by the result also when it
   /// fails (the configuration of least error reached, inside the limits). Non-finite x: false,
   /// x unchanged.
   bool project(Eigen::Ref<Eigen::VectorXd> x) const override;
