@@ -5,7 +5,9 @@
 //       with a goal sampler built on Orocos KDL's ChainIkSolverPos_LMA (the same GoalIkSolver
 //       slot: random restarts, limits, collision rejection; everything else equal), in the same
 //       run, alternating: % exact solutions and time to solution (the planner's solve(), which
-//       includes goal sampling). Writes a Markdown table (--out).
+//       includes goal sampling). A third pipeline hands out IK solutions found before the runs
+//       (a goal IK of no cost): the time to solution with the goal IK taken out. Writes a
+//       Markdown table (--out).
 //   (a) --ompl-log FILE: ompl::tools::Benchmark over the seven planners with cyclik's goal
 //       sampler; the log is readable by ompl_benchmark_statistics (Debian package ompl-demos)
 //       and Planner Arena.
@@ -125,6 +127,31 @@ class KdlLmaGoalIkSolver : public GoalIkSolver {
   KDL::JntArray q_init_, q_out_;
 };
 
+/// A goal "IK" of no cost: it hands out solutions found before the runs, in turn. The pipeline
+/// with it shows the time to solution with the goal IK taken out (the samplers still check
+/// every state again), a bound for any goal IK.
+class PrecomputedGoalIkSolver : public GoalIkSolver {
+ public:
+  explicit PrecomputedGoalIkSolver(std::vector<VectorXd> solutions)
+      : solutions_(std::move(solutions)) {}
+  Outcome solve(const IkTarget&, const Vector6d&, const Eigen::Ref<const VectorXd>&, int, double,
+                std::uint64_t, VectorXd& q) override {
+    Outcome outcome;
+    outcome.attempts = 1;
+    if (solutions_.empty()) return outcome;
+    q = solutions_[next_++ % solutions_.size()];
+    outcome.success = true;
+    return outcome;
+  }
+  std::string name() const override { return "precomputed"; }
+  /// Back to the first solution (a new run).
+  void rewind() { next_ = 0; }
+
+ private:
+  std::vector<VectorXd> solutions_;
+  size_t next_ = 0;
+};
+
 #endif  // CYCLIK_PLANNING_LOG_ONLY
 
 // ---- the problem ---------------------------------------------------------------------------
@@ -182,13 +209,41 @@ int compare(int runs, double time_limit, const std::string& out) {
   PlanningSetup kdl(ours.sharedCollisionModel(), ours.world(), problem.goal, problem.start,
                     benchOptions());
   kdl.setGoalIkSolver(std::make_unique<KdlLmaGoalIkSolver>(kdl.sharedCollisionModel(), kdl.world()));
-  Series series[2];
+  // The bound: the same pipeline whose goal IK costs nothing, handing out distinct solutions
+  // found beforehand by cyclik (the first from the start, as the first attempt of the others).
+  std::vector<VectorXd> solutions;
+  {
+    auto finder = makeCcdGoalIkSolver(ours.sharedCollisionModel(), ours.world());
+    const IkTarget& target = problem.goal.targets.front();
+    const KinematicModel& kinematics = ours.sharedCollisionModel()->kinematics();
+    Rng rng(1);
+    VectorXd from = problem.start;
+    for (int k = 0; k < 200 && solutions.size() < 10; ++k) {
+      if (k > 0) randomConfiguration(kinematics, rng, from);
+      VectorXd q;
+      if (!finder->solve(target, Vector6d::Constant(1e-6), from, 50, 1.0, 1, q).success) continue;
+      bool distinct = true;
+      for (const VectorXd& other : solutions) {
+        distinct = distinct && configurationDistance(kinematics, q, other) > 1e-3;
+      }
+      if (distinct) solutions.push_back(q);
+    }
+  }
+  PlanningSetup none(ours.sharedCollisionModel(), ours.world(), problem.goal, problem.start,
+                     benchOptions());
+  auto precomputed = std::make_unique<PrecomputedGoalIkSolver>(solutions);
+  PrecomputedGoalIkSolver* rewind = precomputed.get();
+  none.setGoalIkSolver(std::move(precomputed));
+  Series series[3];
   series[0].name = "cyclik (N-CCD + DLS)";
   series[1].name = "KDL ChainIkSolverPos_LMA";
-  PlanningSetup* setups[2] = {&ours, &kdl};
+  series[2].name = "no goal IK (" + std::to_string(solutions.size()) +
+                   " solutions found beforehand, handed out in turn)";
+  PlanningSetup* setups[3] = {&ours, &kdl, &none};
   for (int run = 0; run < runs; ++run) {
-    for (int k = 0; k < 2; ++k) {  // alternate, so both see the same machine load
+    for (int k = 0; k < 3; ++k) {  // alternate, so all see the same machine load
       PlanningSetup& setup = *setups[k];
+      if (k == 2) rewind->rewind();
       setup.clear(static_cast<std::uint64_t>(run) + 1);
       const PlanResult r = setup.plan(time_limit);
       Series& s = series[k];
@@ -221,6 +276,11 @@ int compare(int runs, double time_limit, const std::string& out) {
                 "%.2f\n",
                 median(series[1].times) / median(series[0].times),
                 median(series[1].ik_times) / median(series[0].ik_times));
+  table += line;
+  std::snprintf(line, sizeof line,
+                "median time to solution without goal IK / with KDL's: %.2f (the goal IK's cost "
+                "taken out)\n",
+                median(series[2].times) / median(series[1].times));
   table += line;
   std::printf("%s", table.c_str());
   if (!out.empty()) {
