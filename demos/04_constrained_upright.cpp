@@ -8,23 +8,21 @@
 // the hand points down; free rotation about the vertical) while it moves from one side of a post to
 // the other, 10 cm below the post's top, so that the arm has to go around it (the direct motion
 // on the constraint is blocked, which the demo checks and prints). The goal configuration is the
-// IK solution nearest to the start, on the start's branch. The constraint is
+// IK solution nearest to the start, on the start's branch (the problem is
+// demos::uprightProblem() in constrained_problems.hpp, shared with its benchmark). The constraint is
 // cyclik::planners::AxisConstraint (analytic Jacobian, cyclik's projection) on OMPL's
 // ProjectedStateSpace (or AtlasStateSpace / TangentBundleStateSpace); the states are checked by
 // cyclik's validity checker (limits, self collision, the post). Prints the planning time, the
 // path length, and the largest constraint error (the tool axis' angle from the vertical,
 // measured with forward kinematics) along the simplified and interpolated path.
 
-#include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
-#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
-#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,15 +31,8 @@
 #include <memory>
 #include <string>
 
-#include "cyclik/collision/collision_model.hpp"
-#include "cyclik/collision/collision_world.hpp"
+#include "constrained_problems.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
-#include "cyclik/kinematics/random.hpp"
-#include "cyclik/kinematics/solver.hpp"
-#include "cyclik/planners/constraints.hpp"
-#include "cyclik/planners/joint_state_space.hpp"
-#include "cyclik/planners/state_validity_checker.hpp"
-#include "cyclik/urdf/urdf_loader.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -53,35 +44,6 @@ const char* const kUsage =
     "usage: 04_constrained_upright [ROBOT.urdf] [--space projected|atlas|tangent] "
     "[--time SECONDS] [--seed N] [--down]\n"
     "  --down   hold the tool z axis down instead of up\n";
-
-/// A collision-free configuration with the tool at p, its z axis up (`down` false) or down (any
-/// rotation about it): the solution nearest to `near` that the solve finds.
-bool uprightConfiguration(const KinematicModel& model, const planners::StateValidityChecker& svc,
-                          const Vector3d& p, bool down, std::uint64_t seed, const VectorXd& near,
-                          VectorXd& q) {
-  Isometry3d X = Isometry3d::Identity();
-  if (down) X.linear() = Eigen::AngleAxisd(M_PI, Vector3d::UnitX()).toRotationMatrix();
-  X.translation() = p;
-  const IkTarget target = IkTarget::poseWithFreeAxis(X, 2);
-  KinematicData data(model);
-  SolverWorkspace workspace(model);
-  SolveOptions options;
-  options.timeout = 10.0;  // the attempt cap ends the solve: the same seed, the same result
-  options.preference = SolvePreference::kNearestToSeed;
-  VectorXd seed_q = near;
-  Rng rng(seed);
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    if (attempt > 0) randomConfiguration(model, rng, seed_q);
-    options.seed = seed + static_cast<std::uint64_t>(attempt);
-    options.max_attempts = 20;
-    const IkResult r = solve(model, data, workspace, target, seed_q, options);
-    if (r.success() && svc.isValidConfiguration(r.q)) {
-      q = r.q;
-      return true;
-    }
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -119,45 +81,16 @@ int main(int argc, char** argv) {
   try {
     ompl::RNG::setSeed(seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const KinematicModel model = loadUrdfModel(urdf);
-    auto collision = std::make_shared<const CollisionModel>(loadCollisionModel(urdf, model));
-    // A post between the start and the goal, 0.7 m high, in front of the arm.
-    CollisionWorld world;
-    Isometry3d X_post = Isometry3d::Identity();
-    X_post.translation() = Vector3d(0.5, 0.0, 0.35);
-    world.addBox("post", Vector3d(0.12, 0.12, 0.7), X_post);
-
-    // The tool axis held vertical, free rotation about it: lwa3's tool0 z points back along
-    // the last link, so z up is the hand pointing down; --down for tools whose z points out.
+    const demos::ConstrainedProblem problem = demos::uprightProblem(urdf, seed, down);
+    const KinematicModel& model = *problem.model;
+    const auto& constraint = problem.constraint;
     const Vector3d vertical(0.0, 0.0, down ? -1.0 : 1.0);
-    auto constraint =
-        std::make_shared<planners::AxisConstraint>(model, Vector3d::UnitZ(), vertical);
-    auto ambient = std::make_shared<planners::JointStateSpace>(model);
-    ob::ConstrainedStateSpacePtr css;
-    ob::ConstrainedSpaceInformationPtr csi;
-    if (space_name == "projected") {
-      css = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
-      csi = std::make_shared<ob::ConstrainedSpaceInformation>(css);
-    } else if (space_name == "atlas") {
-      css = std::make_shared<ob::AtlasStateSpace>(ambient, constraint);
-      csi = std::make_shared<ob::ConstrainedSpaceInformation>(css);
-    } else {
-      css = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
-      csi = std::make_shared<ob::TangentBundleSpaceInformation>(css);
-    }
-    auto svc = std::make_shared<planners::StateValidityChecker>(csi, collision, world);
-    csi->setStateValidityChecker(svc);
-    css->setup();
-
-    VectorXd q_start, q_goal;
-    // The start from the zero configuration, the goal nearest to the start (one IK branch).
-    if (!uprightConfiguration(model, *svc, Vector3d(0.5, -0.3, 0.6), down, seed,
-                              VectorXd::Zero(model.nq()), q_start) ||
-        !uprightConfiguration(model, *svc, Vector3d(0.5, 0.3, 0.6), down, seed + 100, q_start,
-                              q_goal)) {
-      std::fprintf(stderr, "error: no collision-free upright start or goal configuration\n");
-      return 1;
-    }
+    const demos::ConstrainedSpace space = demos::constrainedSpace(problem, space_name);
+    const ob::ConstrainedStateSpacePtr& css = space.space;
+    const ob::ConstrainedSpaceInformationPtr& csi = space.si;
+    const auto& svc = space.validity;
+    const VectorXd& q_start = problem.start;
+    const VectorXd& q_goal = problem.goal;
     og::SimpleSetup ss(csi);
     ob::ScopedState<> start(css), goal(css);
     start->as<ob::ConstrainedStateSpace::StateType>()->copy(q_start);
