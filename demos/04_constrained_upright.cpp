@@ -16,9 +16,7 @@
 // path length, and the largest constraint error (the tool axis' angle from the vertical,
 // measured with forward kinematics) along the simplified and interpolated path.
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -86,23 +84,8 @@ int main(int argc, char** argv) {
     const auto& constraint = problem.constraint;
     const Vector3d vertical(0.0, 0.0, down ? -1.0 : 1.0);
     const demos::ConstrainedSpace space = demos::constrainedSpace(problem, space_name);
-    const ob::ConstrainedStateSpacePtr& css = space.space;
-    const ob::ConstrainedSpaceInformationPtr& csi = space.si;
-    const auto& svc = space.validity;
-    const VectorXd& q_start = problem.start;
-    const VectorXd& q_goal = problem.goal;
-    og::SimpleSetup ss(csi);
-    ob::ScopedState<> start(css), goal(css);
-    start->as<ob::ConstrainedStateSpace::StateType>()->copy(q_start);
-    goal->as<ob::ConstrainedStateSpace::StateType>()->copy(q_goal);
-    if (space_name != "projected") {
-      css->as<ob::AtlasStateSpace>()->anchorChart(start.get());
-      css->as<ob::AtlasStateSpace>()->anchorChart(goal.get());
-    }
-    ss.setStartAndGoalStates(start, goal);
-    ss.setPlanner(std::make_shared<og::RRTConnect>(csi));
-    // Whether the direct motion on the constraint (the geodesic from start to goal) is free.
-    const bool direct = csi->checkMotion(start.get(), goal.get());
+    og::SimpleSetup ss = demos::simpleSetup(space, problem);
+    const bool direct = demos::directMotionFree(ss);
 
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = ss.solve(time_limit);
@@ -122,12 +105,12 @@ int main(int argc, char** argv) {
     double worst = 0.0;
     bool valid = true;
     for (size_t i = 0; i < path.getStateCount(); ++i) {
-      const double* x = planners::jointValues(*css, path.getState(i));
+      const double* x = planners::jointValues(*space.space, path.getState(i));
       const VectorXd q = Eigen::Map<const VectorXd>(x, model.nq());
       forwardKinematics(model, data, q);
       const Vector3d z = data.X_BE.linear().col(2);
       worst = std::max(worst, std::atan2(z.cross(vertical).norm(), z.dot(vertical)));
-      valid = valid && svc->isValidConfiguration(q);
+      valid = valid && space.validity->isValidConfiguration(q);
     }
     std::printf("path: %zu states (interpolated), length %.3f (joint space, rad)\n",
                 path.getStateCount(), path.length());

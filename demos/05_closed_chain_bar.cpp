@@ -20,9 +20,7 @@
 // simplified and interpolated path, measured independently with the two single-arm models
 // (base_link to each tool): the rotation (rad) and translation (m) of the relative tool pose.
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -89,23 +87,8 @@ int main(int argc, char** argv) {
     const KinematicModel right = loadUrdfModel(urdf, {"base_link", "right_tool"});
     const auto& constraint = problem.constraint;
     const demos::ConstrainedSpace space = demos::constrainedSpace(problem, space_name);
-    const ob::ConstrainedStateSpacePtr& css = space.space;
-    const ob::ConstrainedSpaceInformationPtr& csi = space.si;
-    const auto& svc = space.validity;
-    const VectorXd& q_start = problem.start;
-    const VectorXd& q_goal = problem.goal;
-    og::SimpleSetup ss(csi);
-    ob::ScopedState<> start(css), goal(css);
-    start->as<ob::ConstrainedStateSpace::StateType>()->copy(q_start);
-    goal->as<ob::ConstrainedStateSpace::StateType>()->copy(q_goal);
-    if (space_name != "projected") {
-      css->as<ob::AtlasStateSpace>()->anchorChart(start.get());
-      css->as<ob::AtlasStateSpace>()->anchorChart(goal.get());
-    }
-    ss.setStartAndGoalStates(start, goal);
-    ss.setPlanner(std::make_shared<og::RRTConnect>(csi));
-    // Whether the direct motion on the constraint (the geodesic from start to goal) is free.
-    const bool direct = csi->checkMotion(start.get(), goal.get());
+    og::SimpleSetup ss = demos::simpleSetup(space, problem);
+    const bool direct = demos::directMotionFree(ss);
 
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = ss.solve(time_limit);
@@ -136,17 +119,17 @@ int main(int argc, char** argv) {
       forwardKinematics(right, dr, qr);
       return Isometry3d(dl.X_BE.inverse() * dr.X_BE);
     };
-    const Isometry3d X_ref = relative(q_start);
+    const Isometry3d X_ref = relative(problem.start);
     double worst_angle = 0.0, worst_distance = 0.0;
     bool valid = true;
     for (size_t i = 0; i < path.getStateCount(); ++i) {
-      const double* x = planners::jointValues(*css, path.getState(i));
+      const double* x = planners::jointValues(*space.space, path.getState(i));
       const VectorXd q = Eigen::Map<const VectorXd>(x, chain.nq());
       const Isometry3d X_lr = relative(q);
       worst_angle = std::max(worst_angle,
                              Eigen::AngleAxisd(X_ref.linear().transpose() * X_lr.linear()).angle());
       worst_distance = std::max(worst_distance, (X_lr.translation() - X_ref.translation()).norm());
-      valid = valid && svc->isValidConfiguration(q);
+      valid = valid && space.validity->isValidConfiguration(q);
     }
     std::printf("path: %zu states (interpolated), length %.3f (joint space, rad)\n",
                 path.getStateCount(), path.length());

@@ -6,10 +6,14 @@
 // Header-only, on cyclik::planners and OMPL.
 
 #include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/constraint/AtlasStateSpace.h>
 #include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
 #include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <cmath>
 #include <cstdint>
@@ -71,6 +75,32 @@ inline ConstrainedSpace constrainedSpace(const ConstrainedProblem& problem,
   out.si->setStateValidityChecker(out.validity);
   out.space->setup();
   return out;
+}
+
+/// A SimpleSetup on the space with the problem's start and goal, planning with RRTConnect; on an
+/// atlas or a tangent bundle the charts are anchored at both (anchorChart() keeps copies).
+inline ompl::geometric::SimpleSetup simpleSetup(const ConstrainedSpace& space,
+                                                const ConstrainedProblem& problem) {
+  namespace ob = ompl::base;
+  ompl::geometric::SimpleSetup ss(space.si);
+  ob::ScopedState<> start(space.space), goal(space.space);
+  start->as<ob::ConstrainedStateSpace::StateType>()->copy(problem.start);
+  goal->as<ob::ConstrainedStateSpace::StateType>()->copy(problem.goal);
+  if (auto* atlas = dynamic_cast<ob::AtlasStateSpace*>(space.space.get())) {
+    atlas->anchorChart(start.get());
+    atlas->anchorChart(goal.get());
+  }
+  ss.setStartAndGoalStates(start, goal);
+  ss.setPlanner(std::make_shared<ompl::geometric::RRTConnect>(space.si));
+  return ss;
+}
+
+/// Whether the direct motion on the constraint from the start to the goal (the geodesic) is
+/// valid: false shows that the problem needs planning.
+inline bool directMotionFree(const ompl::geometric::SimpleSetup& ss) {
+  return ss.getSpaceInformation()->checkMotion(
+      ss.getProblemDefinition()->getStartState(0),
+      ss.getGoal()->as<ompl::base::GoalState>()->getState());
 }
 
 namespace detail {

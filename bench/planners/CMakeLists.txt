@@ -24,3 +24,9 @@ target_compile_definitions(planning_log PRIVATE CYCLIK_PLANNING_LOG_ONLY
 add_executable(projection_bench projection_bench.cpp)
 target_link_libraries(projection_bench PRIVATE cyclik::planners cyclik_warnings)
 target_compile_definitions(projection_bench PRIVATE CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# The constrained demos' problems (demos/constrained_problems.hpp) across planners: OMPL
+# Benchmark logs on the three constrained spaces (docs/benchmarks/constrained.md).
+add_executable(constrained_log constrained_log.cpp)
+target_include_directories(constrained_log PRIVATE ${PROJECT_SOURCE_DIR}/demos)
+target_link_libraries(constrained_log PRIVATE cyclik::planners cyclik_warnings)
+target_compile_definitions(constrained_log PRIVATE CYCLIK_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
