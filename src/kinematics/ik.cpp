@@ -43,7 +43,10 @@ double admissibleValue(const Variable& v, double value, bool wrap) {
 
 bool converged(const Isometry3d& X_BE, const IkTarget& target, const IkOptions& options,
                double& position_error, double& orientation_error) {
-  const Vector6d e = goalFrameError(X_BE, target);
+  // The norms do not depend on the frame: for a full pose, no rotation into the goal frame.
+  const Vector6d e = target.weights.isOnes() && !target.position_only
+                         ? poseError(X_BE, target.X_BG, 1.0)
+                         : goalFrameError(X_BE, target);
   orientation_error = e.head<3>().norm();
   position_error = e.tail<3>().norm();
   return position_error <= options.position_tolerance &&
