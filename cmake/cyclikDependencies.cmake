@@ -45,6 +45,8 @@ if(CYCLIK_BUILD_PLANNERS)
   find_package(ompl REQUIRED)
   find_package(Threads REQUIRED)
   cyclik_import_ompl()
+  # cyclik::batch (built with the planners): zlib's CRC-32 for the chunk files, private.
+  find_package(ZLIB REQUIRED)
 endif()
 
 if(CYCLIK_IMPORT_ERROR)

@@ -9,7 +9,8 @@ CYCLIK_PACKAGES=(g++ cmake ninja-build pkg-config libeigen3-dev liburdfdom-dev l
                  libgmock-dev libbenchmark-dev liborocos-kdl-dev libfcl-dev libassimp-dev libompl-dev
                  libtinyxml-dev libtinyxml2-dev libyaml-cpp-dev bzip2
                  nlohmann-json3-dev python3
-                 python3-dev pybind11-dev python3-numpy python3-pytest chromium)
+                 python3-dev pybind11-dev python3-numpy python3-pytest chromium
+                 libopenmpi-dev openmpi-bin libhdf5-dev libpng-dev zlib1g-dev)
 # Node and npm for the viewer's three.js: Debian's nodejs and npm unless a node with npm is
 # already there (NodeSource's nodejs package brings its own npm and conflicts with Debian's).
 

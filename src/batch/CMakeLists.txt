@@ -1,3 +1,12 @@
 # cyclik::batch: jobs cut into chunks (reachability maps, planning problem sets), the store of
 # chunk results that makes a run resumable, the thread runner, and the HDF5 output (HDF5 from
 # Debian, private). MPI stays out of the library: the `cyclik batch` tool runs jobs on ranks.
+# Built with the planners (the plan job needs them); zlib (CRC-32 of the chunk files) private.
+cyclik_library(batch
+  # runner
+  chunk_store.cpp
+  runner.cpp
+  # reach
+  # plan
+)
+target_link_libraries(cyclik_batch PUBLIC cyclik::planners Threads::Threads PRIVATE ZLIB::ZLIB)
