@@ -182,7 +182,7 @@ std::string firstDifference(const std::string& stored, const std::string& curren
     if (l.size() > 100) l = l.substr(0, 100) + "...";
     return "'" + l + "'";
   };
-  return "line " + std::to_string(line) + " of the fingerprint: the store has " +
+  return "line " + std::to_string(line) + ": the store has " +
          lineAt(stored) + ", this job " + lineAt(current);
 }
 

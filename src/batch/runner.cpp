@@ -48,7 +48,6 @@ RunSummary runWithThreads(const Job& job, const std::string& out, const RunOptio
   std::atomic<bool> failed{false};
   std::mutex mutex;  // guards error, the counts and progress calls
   std::exception_ptr error;
-  std::int64_t done = summary.chunks_resumed;
 
   const auto start = std::chrono::steady_clock::now();
   auto work = [&]() {
@@ -63,8 +62,7 @@ RunSummary runWithThreads(const Job& job, const std::string& out, const RunOptio
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.chunks_computed;
         summary.work_computed += items;
-        ++done;
-        if (options.progress) options.progress(done, summary.chunks);
+        if (options.progress) options.progress(summary);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);

@@ -2,3 +2,61 @@
 cyclik_add_test(cyclik_batch_test
   SOURCES chunk_store_test.cpp runner_test.cpp
   LIBRARIES cyclik::batch)
+
+# The `cyclik batch` runner as the tool runs it (tools/cyclik/batch*.cpp): the toy job in a
+# program of its own, driven by run_batch_test.py, which is generic over the command line.
+if(TARGET cyclik_tool_batch)
+  add_executable(cyclik_batch_toy toy_batch.cpp)
+  target_link_libraries(cyclik_batch_toy PRIVATE cyclik_tool_batch cyclik_warnings)
+  target_include_directories(cyclik_batch_toy PRIVATE ${_cyclik_tests_dir})
+endif()
+
+# cyclik_add_batch_run_test(NAME SLOW "ARGS" OTHER "ARGS" COMMAND ...): run_batch_test.py on a
+# job's command line (without --out): the same output on 1 and 3 threads and, when the tool has
+# its MPI runner, 1 and 2 ranks (mpirun --oversubscribe); killed and resumed; another job's
+# store refused; a corrupt chunk recomputed; a foreign file refused. SLOW: arguments that slow
+# the run that is killed without changing the job (its fingerprint); OTHER: arguments that
+# make another job. The reachability map is one line, e.g.
+#   cyclik_add_batch_run_test(cyclik_batch_reach_runs OTHER "--seed 2"
+#     COMMAND $<TARGET_FILE:cyclik_tool> batch reach ${PROJECT_SOURCE_DIR}/models/f200i.urdf ...)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+function(cyclik_add_batch_run_test name)
+  cmake_parse_arguments(ARG "" "SLOW;OTHER" "COMMAND" ${ARGN})
+  if(NOT Python3_Interpreter_FOUND)
+    message(STATUS "cyclik: ${name} is not registered: no Python 3 interpreter (python3)")
+    return()
+  endif()
+  set(mpi)
+  if(CYCLIK_BATCH_MPI)
+    set(mpi --mpiexec ${MPIEXEC_EXECUTABLE})
+  endif()
+  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_batch_test.py
+    --workdir ${CMAKE_CURRENT_BINARY_DIR}/${name} ${mpi} "--slow=${ARG_SLOW}" "--other=${ARG_OTHER}"
+    -- ${ARG_COMMAND})
+  # mpirun refuses to start as root without these (containers, CI).
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
+if(TARGET cyclik_batch_toy)
+  cyclik_add_batch_run_test(cyclik_batch_toy_runs SLOW "--sleep-ms 40" OTHER "--seed 2"
+    COMMAND $<TARGET_FILE:cyclik_batch_toy> toy --chunks 60 --items 30 --cost 3000)
+endif()
+
+# --dry-run: the plan for a hostfile (its slots, the bytes sent, the model's efficiency), and a
+# mistake in a hostfile named with its file and line (exit 1).
+if(TARGET cyclik_batch_toy)
+  set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME cyclik_batch_dry_run COMMAND sh -c
+    "out=$(\"$0\" toy --chunks 500 --out \"$1/dry\" --dry-run --hostfile \"$2/hostfile\" 2>&1);
+     rc=$?; printf '%s\\n' \"$out\"; [ $rc -eq 0 ] && [ ! -e \"$1/dry\" ] &&
+     printf '%s' \"$out\" | grep -q '3 hosts, 64 slots' &&
+     printf '%s' \"$out\" | grep -q -- '->   64 ranks: efficiency' &&
+     printf '%s' \"$out\" | grep -q 'the request 8 B'"
+    $<TARGET_FILE:cyclik_batch_toy> ${CMAKE_CURRENT_BINARY_DIR} ${_data})
+  add_test(NAME cyclik_batch_bad_hostfile COMMAND sh -c
+    "out=$(\"$0\" toy --out \"$1/dry\" --dry-run --hostfile \"$2/bad_hostfile\" 2>&1); rc=$?;
+     printf '%s\\n' \"$out\"; [ $rc -eq 1 ] &&
+     printf '%s' \"$out\" | grep -q \"bad_hostfile: line 2: 'slots=many'\""
+    $<TARGET_FILE:cyclik_batch_toy> ${CMAKE_CURRENT_BINARY_DIR} ${_data})
+endif()

@@ -108,10 +108,10 @@ TEST(Runner, ProgressCountsEveryChunk) {
   ScratchDir dir("runner");
   RunOptions o = threads(3);
   std::int64_t calls = 0, last = 0;
-  o.progress = [&](std::int64_t done, std::int64_t count) {
+  o.progress = [&](const RunSummary& so_far) {
     ++calls;
-    last = done;
-    EXPECT_EQ(count, 37);
+    last = so_far.chunks_computed + so_far.chunks_resumed;
+    EXPECT_EQ(so_far.chunks, 37);
   };
   runWithThreads(ToyJob(params()), dir.file("out.bin"), o);
   EXPECT_EQ(calls, 37);

@@ -19,6 +19,8 @@ struct BatchRunOptions {
   int threads = 0;        ///< worker threads per process (0: one per core; under MPI: 1)
   std::string hostfile;   ///< with dry_run: the cluster to plan for
   bool dry_run = false;   ///< print the plan (chunks, work, ranks, data sent) and stop
+  bool keep_chunks = false;  ///< keep OUT.chunks/ once the output is written
+  int ranks = 0;          ///< with dry_run: the ranks to plan for (0: the hostfile's slots, or 1)
 };
 
 /// Declares the runner's options (--out, required; --resume, --threads, --dry-run, --hostfile)
@@ -31,6 +33,33 @@ void batchRunOptions(ArgParser& parser, BatchRunOptions* options);
 /// does not load.
 using BatchJobFactory = std::unique_ptr<batch::Job> (*)(const std::vector<std::string>& args,
                                                         BatchRunOptions* options);
+
+/// A kind of job of `cyclik batch`: its name, a line for the list of kinds, its factory.
+struct BatchKind {
+  const char* name;
+  const char* summary;
+  BatchJobFactory factory;
+};
+
+/// `PROGRAM KIND ARGS...` with the kinds given: builds the job of KIND from ARGS, then prints
+/// its plan (--dry-run), or runs it: on MPI ranks under mpirun (when built with MPI), on threads
+/// otherwise. `cyclik batch` is this with reach and plan; the tests run it with a toy kind.
+/// Returns the exit status; under MPI only the first rank with an error throws it (the others
+/// return 1 or 2 silently), so that the error is printed once.
+/// @throws UsageError, cyclik::Error, std::exception as the tool's subcommands do.
+int runBatchKinds(const std::string& program, const std::vector<std::string>& args,
+                  const std::vector<BatchKind>& kinds);
+
+/// `cyclik batch KIND ...`.
+int runBatch(const std::vector<std::string>& args);
+
+/// A host of an Open MPI hostfile (`NAME [slots=N] [max_slots=M]`, `#` comments).
+struct Host {
+  std::string name;
+  int slots = 1;  ///< 1 when the line gives none
+};
+/// @throws cyclik::Error naming the file and line of a mistake, or a file without hosts.
+std::vector<Host> readHostfile(const std::string& path);
 
 std::unique_ptr<batch::Job> reachJobFromArgs(const std::vector<std::string>& args,
                                              BatchRunOptions* options);

@@ -1,7 +1,7 @@
 // cyclik: the command-line tool. `cyclik COMMAND [ARGS]`, `cyclik COMMAND --help`.
 //
-// A subcommand is one file (ik.cpp, check.cpp, plan.cpp, view.cpp) defining its run function, and one
-// entry in the table below.
+// A subcommand is one file (ik.cpp, check.cpp, plan.cpp, view.cpp; batch: batch*.cpp) defining
+// its run function, and one entry in the table below.
 
 #include <cstdio>
 #include <cstring>
@@ -18,6 +18,7 @@ int runIk(const std::vector<std::string>& args);
 int runCheck(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
+int runBatch(const std::vector<std::string>& args);
 
 namespace {
 
@@ -26,6 +27,8 @@ const Command kCommands[] = {
     {"check", "collision check of a configuration, and collision-free IK", runCheck},
     {"plan", "plan a collision-free motion to a Cartesian goal in a scene (OMPL)", runPlan},
     {"view", "write an HTML page showing a path (or a configuration) in the browser", runView},
+    {"batch", "a job of many chunks on threads or MPI ranks (reachability map, plan set)",
+     runBatch},
 };
 
 void listCommands(std::FILE* out) {

@@ -16,13 +16,15 @@
 
 namespace cyclik::batch {
 
+struct RunSummary;
+
 struct RunOptions {
   int threads = 0;           ///< worker threads (0: one per core)
   bool resume = false;       ///< keep the results of OUT.chunks/, compute the rest
   bool keep_chunks = false;  ///< keep OUT.chunks/ after the output is written
   /// Called (from the thread that completed it, under a lock: keep it short) after each chunk
-  /// computed, with the chunks done so far (resumed included) and the count.
-  std::function<void(std::int64_t done, std::int64_t count)> progress;
+  /// computed, with the run's figures so far (compute_seconds not yet set).
+  std::function<void(const RunSummary& so_far)> progress;
 };
 
 /// What a run did.
