@@ -11,17 +11,20 @@ if(TARGET cyclik_tool_batch)
   target_include_directories(cyclik_batch_toy PRIVATE ${_cyclik_tests_dir})
 endif()
 
-# cyclik_add_batch_run_test(NAME SLOW "ARGS" OTHER "ARGS" COMMAND ...): run_batch_test.py on a
-# job's command line (without --out): the same output on 1 and 3 threads and, when the tool has
-# its MPI runner, 1 and 2 ranks (mpirun --oversubscribe); killed and resumed; another job's
-# store refused; a corrupt chunk recomputed; a foreign file refused. SLOW: arguments that slow
-# the run that is killed without changing the job (its fingerprint); OTHER: arguments that
-# make another job. The reachability map is one line, e.g.
+# cyclik_add_batch_run_test(NAME [SLOW "ARGS"] OTHER "ARGS" [FAILING "ARGS"] COMMAND ...):
+# run_batch_test.py on a job's command line (without --out): the same output on 1 and 3 threads
+# and, when the tool has its MPI runner, 1 and 2 ranks (mpirun --oversubscribe); killed and
+# resumed; another job's
+# store refused; a corrupt chunk recomputed; a foreign file refused; a bad option and (FAILING:
+# arguments that make a worker throw) a failing worker end all ranks with one message. SLOW:
+# arguments that slow the run that is killed without changing the job (its fingerprint; without
+# them the job must be big enough to be killed after 3 chunks); OTHER: arguments that make
+# another job. The reachability map is one line, e.g.
 #   cyclik_add_batch_run_test(cyclik_batch_reach_runs OTHER "--seed 2"
 #     COMMAND $<TARGET_FILE:cyclik_tool> batch reach ${PROJECT_SOURCE_DIR}/models/f200i.urdf ...)
 find_package(Python3 COMPONENTS Interpreter QUIET)
 function(cyclik_add_batch_run_test name)
-  cmake_parse_arguments(ARG "" "SLOW;OTHER" "COMMAND" ${ARGN})
+  cmake_parse_arguments(ARG "" "SLOW;OTHER;FAILING" "COMMAND" ${ARGN})
   if(NOT Python3_Interpreter_FOUND)
     message(STATUS "cyclik: ${name} is not registered: no Python 3 interpreter (python3)")
     return()
@@ -32,6 +35,7 @@ function(cyclik_add_batch_run_test name)
   endif()
   add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_batch_test.py
     --workdir ${CMAKE_CURRENT_BINARY_DIR}/${name} ${mpi} "--slow=${ARG_SLOW}" "--other=${ARG_OTHER}"
+    "--failing=${ARG_FAILING}"
     -- ${ARG_COMMAND})
   # mpirun refuses to start as root without these (containers, CI).
   set_tests_properties(${name} PROPERTIES TIMEOUT 120
@@ -40,6 +44,7 @@ endfunction()
 
 if(TARGET cyclik_batch_toy)
   cyclik_add_batch_run_test(cyclik_batch_toy_runs SLOW "--sleep-ms 40" OTHER "--seed 2"
+    FAILING "--fail-at 30"
     COMMAND $<TARGET_FILE:cyclik_batch_toy> toy --chunks 60 --items 30 --cost 3000)
 endif()
 

@@ -14,7 +14,9 @@ toy program's `cyclik_batch_toy toy ...`); the driver adds --out, --threads, --r
   3. a resume against the store of another job (COMMAND with --other ARGS added, which change its
      fingerprint) is refused: non-zero exit, "another job" in the message, the store untouched;
   4. a corrupt chunk file in a kept store is recomputed on --resume with a warning naming it, the
-     output the same; a foreign file in the store is refused, named.
+     output the same; a foreign file in the store is refused, named;
+  5. on 2 ranks (or threads), a mistake on the command line and (with --failing ARGS) a worker
+     that fails mid-run end every process with a non-zero status and one error message.
 Exit status 0 when all hold; the first failure is printed.
 """
 
@@ -84,6 +86,8 @@ def main():
     parser.add_argument("--mpiexec", default="", help="mpirun (empty: threads only)")
     parser.add_argument("--slow", default="", help="arguments added to the run that is killed")
     parser.add_argument("--other", required=True, help="arguments that make another job")
+    parser.add_argument("--failing", default="",
+                        help="arguments that make a worker fail mid-run (optional)")
     parser.add_argument("--kill-after", type=int, default=3,
                         help="kill once this many chunk files exist")
     parser.add_argument("command", nargs=argparse.REMAINDER)
@@ -179,6 +183,19 @@ def main():
     if done.returncode == 0 or foreign not in done.stderr:
         fail("a foreign file in the store: status %d, message %r" % (done.returncode, done.stderr))
     print("ok: a foreign file refused, named", flush=True)
+
+    # 5. Errors: one message, a non-zero status, no hang (run() times out after 300 s).
+    errors = [("a bad option", ["--no-such-option"], 2)]
+    if a.failing:
+        errors.append(("a failing worker", shlex.split(a.failing), 1))
+    for what, extra, status in errors:
+        line = (mpi + ["2"] + command if mpi else command + ["--threads", "2"])
+        done = run(line + extra + ["--out", out("failing")], expect_ok=False)
+        messages = [l for l in done.stderr.splitlines() if ": error:" in l]
+        if done.returncode != status or len(messages) != 1:
+            fail("%s: status %d (not %d), %d error messages (not 1)"
+                 % (what, done.returncode, status, len(messages)))
+        print("ok: %s: status %d, one message" % (what, status), flush=True)
     shutil.rmtree(a.workdir, ignore_errors=True)
     print("all checks passed")
 
