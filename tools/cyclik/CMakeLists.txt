@@ -48,12 +48,13 @@ foreach(kind reach plan)
     list(APPEND _cyclik_batch_kinds batch_${kind}.cpp)
   else()
     set(_stub ${CMAKE_CURRENT_BINARY_DIR}/batch_${kind}_missing.cpp)
-    file(WRITE ${_stub}.in "#include \"batch.hpp\"\n#include \"cyclik/kinematics/error.hpp\"\n"
-      "namespace cyclik::tool {\nstd::unique_ptr<batch::Job> ${kind}JobFromArgs(\n"
-      "    const std::vector<std::string>&, BatchRunOptions*) {\n"
-      "  throw Error({}, \"${kind}\", \"this cyclik was built without cyclik batch ${kind}\");\n}\n"
-      "}  // namespace cyclik::tool\n")
-    configure_file(${_stub}.in ${_stub} COPYONLY)
+    # file(CONFIGURE) writes it only when its content changes (no rebuild, no re-configure).
+    file(CONFIGURE OUTPUT ${_stub} CONTENT
+      "#include \"batch.hpp\"\n#include \"cyclik/kinematics/error.hpp\"\n\
+namespace cyclik::tool {\nstd::unique_ptr<batch::Job> @kind@JobFromArgs(\n\
+    const std::vector<std::string>&, BatchRunOptions*) {\n\
+  throw Error({}, \"@kind@\", \"this cyclik was built without cyclik batch @kind@\");\n}\n\
+}  // namespace cyclik::tool\n" @ONLY)
     list(APPEND _cyclik_batch_kinds ${_stub})
   endif()
 endforeach()
