@@ -17,6 +17,55 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+StoreWriter::StoreWriter(ChunkStore& store, std::size_t capacity)
+    : store_(store), capacity_(std::max<std::size_t>(capacity, 1)), thread_([this] { run(); }) {}
+
+StoreWriter::~StoreWriter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void StoreWriter::put(std::int64_t index, ChunkBytes bytes) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < capacity_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.emplace_back(index, std::move(bytes));
+  changed_.notify_all();
+}
+
+void StoreWriter::finish() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return (queue_.empty() && !writing_) || error_; });
+  if (error_) std::rethrow_exception(error_);
+}
+
+void StoreWriter::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
+    if (queue_.empty()) return;  // closing, all written
+    std::pair<std::int64_t, ChunkBytes> result = std::move(queue_.front());
+    queue_.pop_front();
+    writing_ = true;
+    changed_.notify_all();  // room in the queue
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      if (!error_) store_.put(result.first, result.second);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    writing_ = false;
+    if (error && !error_) error_ = error;
+    changed_.notify_all();
+  }
+}
+
 ChunkStore openStore(const Job& job, const std::string& out, bool resume, RunSummary* summary) {
   const std::string directory = ChunkStore::directoryFor(out);
   ChunkStore store = resume ? ChunkStore::resume(directory, job, &summary->warnings)
@@ -50,6 +99,7 @@ RunSummary runWithThreads(const Job& job, const std::string& out, const RunOptio
   std::exception_ptr error;
 
   const auto start = std::chrono::steady_clock::now();
+  StoreWriter writer(store);
   auto work = [&]() {
     try {
       const std::unique_ptr<ChunkWorker> worker = job.makeWorker();
@@ -57,7 +107,7 @@ RunSummary runWithThreads(const Job& job, const std::string& out, const RunOptio
         const std::size_t i = next.fetch_add(1);
         if (i >= todo.size()) break;
         const std::int64_t index = todo[i];
-        store.put(index, worker->run(index));
+        writer.put(index, worker->run(index));
         const std::int64_t items = job.chunkWork(index);
         std::lock_guard<std::mutex> lock(mutex);
         ++summary.chunks_computed;
@@ -75,6 +125,13 @@ RunSummary runWithThreads(const Job& job, const std::string& out, const RunOptio
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();  // this thread is one of the pool
   for (std::thread& thread : pool) thread.join();
+  if (!error) {
+    try {
+      writer.finish();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
   summary.compute_seconds = secondsSince(start);
   if (error) std::rethrow_exception(error);
 

@@ -104,6 +104,41 @@ TEST(Runner, AWorkerErrorEndsTheRunWithThatError) {
   }
 }
 
+// A toy job whose worker removes the chunk store when it reaches chunk 5: the writes fail.
+class StoreRemovingJob : public ToyJob {
+ public:
+  StoreRemovingJob(const ToyParams& p, std::string store) : ToyJob(p), store_(std::move(store)) {}
+  std::unique_ptr<ChunkWorker> makeWorker() const override {
+    struct Worker : ChunkWorker {
+      std::unique_ptr<ChunkWorker> toy;
+      std::string store;
+      ChunkBytes run(std::int64_t index) override {
+        if (index == 5) fs::remove_all(store);
+        return toy->run(index);
+      }
+    };
+    auto w = std::make_unique<Worker>();
+    w->toy = ToyJob::makeWorker();
+    w->store = store_;
+    return w;
+  }
+
+ private:
+  std::string store_;
+};
+
+TEST(Runner, AStoreWriteErrorEndsTheRunWithThatError) {
+  ScratchDir dir("runner");
+  const StoreRemovingJob job(params(), dir.file("out.bin.chunks"));
+  try {
+    runWithThreads(job, dir.file("out.bin"), threads(2));
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(e.file().find("out.bin.chunks"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.file("out.bin")));
+}
+
 TEST(Runner, ProgressCountsEveryChunk) {
   ScratchDir dir("runner");
   RunOptions o = threads(3);

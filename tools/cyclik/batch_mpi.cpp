@@ -207,6 +207,7 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
   const auto start = std::chrono::steady_clock::now();
   if (store) {
     printWarnings(program, summary.warnings);
+    batch::StoreWriter writer(*store);  // the disk's waits off this thread and the workers'
     Dispenser dispenser(store->missing());
     ProgressReporter progress(program, summary.chunks, summary.chunks_resumed, job.workUnit());
     auto completed = [&](std::int64_t index) {
@@ -221,7 +222,7 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
         try {
           const std::unique_ptr<batch::ChunkWorker> worker = job.makeWorker();
           while (const std::optional<std::int64_t> index = dispenser.take()) {
-            store->put(*index, worker->run(*index));
+            writer.put(*index, worker->run(*index));
             completed(*index);
           }
         } catch (const std::exception& e) {
@@ -248,7 +249,7 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
         } else if (m.tag == kResult) {
           const std::int64_t index = getInt(m.bytes);
           try {
-            store->put(index, batch::ChunkBytes(m.bytes.begin() + 8, m.bytes.end()));
+            writer.put(index, batch::ChunkBytes(m.bytes.begin() + 8, m.bytes.end()));
             completed(index);
           } catch (const std::exception& e) {
             error.set(e.what());
@@ -274,6 +275,7 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
     summary.workers = workers;
     if (!error.failed()) {
       try {
+        writer.finish();
         batch::assembleOutput(job, *store, options.out, options.keep_chunks, &summary);
         printRunSummary(program, job, options.out, summary);
       } catch (const std::exception& e) {

@@ -6,9 +6,15 @@
 /// assembles its output from the store in index order and the store is removed. The `cyclik
 /// batch` tool runs the same jobs on MPI ranks with the same store (and the pieces below).
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "cyclik/batch/chunk_store.hpp"
@@ -59,6 +65,35 @@ ChunkStore openStore(const Job& job, const std::string& out, bool resume, RunSum
 /// as it is read), then removes the store unless `keep_chunks`; the time into `summary`.
 void assembleOutput(const Job& job, ChunkStore& store, const std::string& out, bool keep_chunks,
                     RunSummary* summary);
+
+/// Writes chunk results into a store on a thread of its own, so that the threads computing them
+/// (or rank 0's coordinating thread) do not wait for the disk (each file is fsync'd). At most
+/// `capacity` results wait; put() blocks while that many do.
+class StoreWriter {
+ public:
+  explicit StoreWriter(ChunkStore& store, std::size_t capacity = 64);
+  /// Stops after the results queued are written (errors then are dropped: call finish()).
+  ~StoreWriter();
+  StoreWriter(const StoreWriter&) = delete;
+  StoreWriter& operator=(const StoreWriter&) = delete;
+
+  /// Queues chunk `index`'s result. @throws the error of an earlier write (cyclik::Error
+  /// naming the file), so that the run stops.
+  void put(std::int64_t index, ChunkBytes bytes);
+  /// Waits until every result queued is written. @throws the first write error.
+  void finish();
+
+ private:
+  void run();
+  ChunkStore& store_;
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::pair<std::int64_t, ChunkBytes>> queue_;
+  bool writing_ = false, closing_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
 
 /// A one-line account of a run: chunks computed and resumed, work items, seconds, throughput.
 std::string describe(const RunSummary& summary, const std::string& work_unit);
