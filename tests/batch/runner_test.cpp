@@ -104,7 +104,7 @@ TEST(Runner, AWorkerErrorEndsTheRunWithThatError) {
   }
 }
 
-// A toy job whose worker removes the chunk store when it reaches chunk 5: the writes fail.
+// A toy job whose worker moves the chunk store away when it reaches chunk 5: the writes fail.
 class StoreRemovingJob : public ToyJob {
  public:
   StoreRemovingJob(const ToyParams& p, std::string store) : ToyJob(p), store_(std::move(store)) {}
@@ -113,7 +113,7 @@ class StoreRemovingJob : public ToyJob {
       std::unique_ptr<ChunkWorker> toy;
       std::string store;
       ChunkBytes run(std::int64_t index) override {
-        if (index == 5) fs::remove_all(store);
+        if (index == 5) fs::rename(store, store + ".gone");
         return toy->run(index);
       }
     };
