@@ -25,9 +25,11 @@
 #include <cstring>
 #include <deque>
 #include <exception>
+#include <iostream>
 #include <list>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "batch_internal.hpp"
@@ -413,6 +415,8 @@ int runOnRanks(const std::string& program, const BatchKind& kind,
     std::unique_ptr<batch::Job> job;
     BatchRunOptions options;
     int mine = 0;
+    std::ostringstream quiet;  // --help: the usage from rank 0 only
+    std::streambuf* const cout = mpi.rank != 0 ? std::cout.rdbuf(quiet.rdbuf()) : nullptr;
     try {
       job = kind.factory(args, &options);
     } catch (const UsageError&) {
@@ -422,6 +426,7 @@ int runOnRanks(const std::string& program, const BatchKind& kind,
       failure = std::current_exception();
       mine = 1;
     }
+    if (cout) std::cout.rdbuf(cout);
     int first_failing = mine ? mpi.rank : mpi.size, worst = 0;
     MPI_Allreduce(&mine, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     const int me = first_failing;
@@ -434,7 +439,7 @@ int runOnRanks(const std::string& program, const BatchKind& kind,
       }
       status = worst;
     } else if (!job) {
-      return 0;  // --help (printed by every rank)
+      return 0;  // --help
     } else {
       // The same job everywhere: rank 0's fingerprint against each rank's.
       std::string fingerprint = job->fingerprint();
