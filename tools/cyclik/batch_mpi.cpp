@@ -43,6 +43,22 @@ namespace {
 enum Tag : int { kStart = 1, kRequest, kAssign, kResult, kError, kFinal, kDone };
 constexpr auto kPollSleep = std::chrono::microseconds(500);
 
+/// The wait between two polls that found nothing: 0.2 ms after a message, doubling to 1 ms
+/// while nothing comes (each poll costs ~20 us of a core: at 1 ms, 2 %; workers read one chunk
+/// ahead, so the wait does not idle them).
+class Backoff {
+ public:
+  void busy() { wait_ = kShortest; }
+  void idle() {
+    std::this_thread::sleep_for(wait_);
+    wait_ = std::min(wait_ * 2, kLongest);
+  }
+
+ private:
+  static constexpr std::chrono::microseconds kShortest{200}, kLongest{1000};
+  std::chrono::microseconds wait_ = kShortest;
+};
+
 using Bytes = std::vector<std::uint8_t>;
 
 void putInt(Bytes* out, std::int64_t v) {
@@ -240,6 +256,7 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
     };
     int workers = local;
     Message m;
+    Backoff backoff;
     while (!error.failed()) {
       bool busy = false;
       while (!error.failed() && poll(MPI_ANY_SOURCE, &m)) {
@@ -267,7 +284,8 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
         std::lock_guard<std::mutex> lock(mutex);
         if (computed == static_cast<std::int64_t>(dispenser.size())) break;
       }
-      if (!busy) std::this_thread::sleep_for(kPollSleep);
+      if (busy) backoff.busy();
+      else backoff.idle();
     }
     dispenser.stop();
     for (std::thread& t : threads) t.join();
@@ -356,6 +374,7 @@ int work(const batch::Job& job, const BatchRunOptions& options) {
   int retired = 0;
   bool reported = false;
   int status = 1;
+  Backoff backoff;
   for (bool final = false; !final;) {
     bool busy = false;
     {
@@ -389,7 +408,8 @@ int work(const batch::Job& job, const BatchRunOptions& options) {
       }
     }
     sender.progress();
-    if (!busy && !final) std::this_thread::sleep_for(kPollSleep);
+    if (busy) backoff.busy();
+    else if (!final) backoff.idle();
   }
   {
     std::lock_guard<std::mutex> lock(mutex);
