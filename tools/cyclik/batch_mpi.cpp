@@ -289,13 +289,17 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
     }
     dispenser.stop();
     for (std::thread& t : threads) t.join();
+    try {
+      writer.finish();  // the last files written, as the thread runner counts them
+    } catch (const std::exception& e) {
+      error.set(e.what());
+    }
     summary.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.chunks_computed = computed;
     summary.work_computed = work;
     summary.workers = workers;
     if (!error.failed()) {
       try {
-        writer.finish();
         batch::assembleOutput(job, *store, options.out, options.keep_chunks, &summary);
         printRunSummary(program, job, options.out, summary);
       } catch (const std::exception& e) {
