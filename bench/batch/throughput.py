@@ -6,8 +6,10 @@ ranks, in one run, with the ratio 2 ranks / 1 rank (issue 15's target: at least 
     bench/batch/throughput.py [--build build] [--repeat 3] [-- COMMAND...]
 
 COMMAND... is a job without the runner's options; the default is the toy job of tests/batch
-(build/tests/batch/cyclik_batch_toy toy ...: chunks of ~20 ms). For the reachability map:
-    bench/batch/throughput.py -- build/bin/cyclik batch reach models/f200i.urdf ...
+(build/tests/batch/cyclik_batch_toy toy ...: 120 chunks of ~11 ms). For the reachability map,
+126 x-rows of the UR5's 2 cm map at 32 orientations (the must-reach map's chunks, ~0.25 s each):
+    bench/batch/throughput.py -- build/bin/cyclik batch reach models/third_party/ur5/ur5.urdf \
+        --tip tool0 --resolution 0.02 --directions 32 --bounds -0.9 -0.2 0.2 0.9 0.2 0.3
 The throughput is the runner's own figure (work items of the chunks computed per second of
 computing, from its summary line: MPI start-up and the output's assembly are not in it; the
 wall time of each run, mpirun included, is printed beside it). Each configuration runs
@@ -33,6 +35,9 @@ def main():
     p.add_argument("--build", default=os.path.join(root, "build"))
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--mpiexec", default="mpirun")
+    p.add_argument("--mpi-args", default="",
+                   help="more mpirun options, e.g. '--bind-to none' (default: Open MPI's binding, "
+                        "a rank per core)")
     p.add_argument("command", nargs=argparse.REMAINDER)
     a = p.parse_args()
     command = a.command[1:] if a.command[:1] == ["--"] else a.command
@@ -40,7 +45,7 @@ def main():
         command = [os.path.join(a.build, "tests", "batch", "cyclik_batch_toy"), "toy",
                    "--chunks", "120", "--items", "40", "--cost", "300000"]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    mpi = [a.mpiexec, "--oversubscribe", "-np"]
+    mpi = [a.mpiexec, "--oversubscribe"] + a.mpi_args.split() + ["-np"]
     configurations = [
         ("1 thread", command + ["--threads", "1"]),
         ("2 threads", command + ["--threads", "2"]),
