@@ -44,9 +44,10 @@ struct BatchKind {
 /// `PROGRAM KIND ARGS...` with the kinds given: builds the job of KIND from ARGS, then prints
 /// its plan (--dry-run), or runs it: on MPI ranks under mpirun (when built with MPI), on threads
 /// otherwise. `cyclik batch` is this with reach and plan; the tests run it with a toy kind.
-/// Returns the exit status; under MPI only the first rank with an error throws it (the others
-/// return 1 or 2 silently), so that the error is printed once.
-/// @throws UsageError, cyclik::Error, std::exception as the tool's subcommands do.
+/// Returns the exit status. Under MPI (more than one rank) errors are not thrown: one rank
+/// prints the message (the lowest that failed; rank 0 for the run's errors), before any rank
+/// exits, and every rank returns the status (2 for a usage error, 1 for another).
+/// @throws UsageError, cyclik::Error, std::exception (on threads) as the tool's subcommands do.
 int runBatchKinds(const std::string& program, const std::vector<std::string>& args,
                   const std::vector<BatchKind>& kinds);
 

@@ -151,16 +151,6 @@ Bytes finalBytes(int status, const std::string& text) {
   return b;
 }
 
-std::string describeException(std::exception_ptr error) {
-  try {
-    std::rethrow_exception(error);
-  } catch (const std::exception& e) {
-    return e.what();
-  } catch (...) {
-    return "an unknown exception";
-  }
-}
-
 /// Rank 0's queue of chunks to hand out, taken by the coordinator (for other ranks) and by
 /// rank 0's own worker threads.
 class Dispenser {
@@ -426,81 +416,103 @@ int work(const batch::Job& job, const BatchRunOptions& options) {
   return status;
 }
 
+/// The error message of `error` as the tool prints it (a usage error with the usage).
+std::string errorMessage(const std::string& program, std::exception_ptr error,
+                         const std::string& prefix) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const UsageError& e) {
+    return program + ": error: " + prefix + e.what() + "\n\n" + e.usage();
+  } catch (const std::exception& e) {
+    return program + ": error: " + prefix + e.what() + "\n";
+  } catch (...) {
+    return program + ": error: " + prefix + "an unknown exception\n";
+  }
+}
+
 }  // namespace
 
 int runOnRanks(const std::string& program, const BatchKind& kind,
                const std::vector<std::string>& args) {
-  std::exception_ptr failure;  // rethrown after MPI_Finalize, by the rank that reports it
+  MpiSession mpi;
+  // An error is printed by one rank, before the barrier at the end: no rank exits (and mpirun,
+  // seeing a non-zero status, kills the others) before the message is out.
+  std::string message;
   int status = 0;
-  {
-    MpiSession mpi;
-    // Every rank builds the job; the lowest rank that failed reports, all stop with the worst
-    // status (a usage error 2, another error 1).
-    std::unique_ptr<batch::Job> job;
-    BatchRunOptions options;
-    int mine = 0;
-    std::ostringstream quiet;  // --help: the usage from rank 0 only
-    std::streambuf* const cout = mpi.rank != 0 ? std::cout.rdbuf(quiet.rdbuf()) : nullptr;
-    try {
-      job = kind.factory(args, &options);
-    } catch (const UsageError&) {
-      failure = std::current_exception();
-      mine = 2;
-    } catch (...) {
-      failure = std::current_exception();
-      mine = 1;
+  // Every rank builds the job; the lowest rank that failed reports, all stop with the worst
+  // status (a usage error 2, another error 1).
+  std::unique_ptr<batch::Job> job;
+  BatchRunOptions options;
+  int mine = 0;
+  std::exception_ptr failure;
+  std::ostringstream quiet;  // --help: the usage from rank 0 only
+  std::streambuf* const cout = mpi.rank != 0 ? std::cout.rdbuf(quiet.rdbuf()) : nullptr;
+  try {
+    job = kind.factory(args, &options);
+  } catch (const UsageError&) {
+    failure = std::current_exception();
+    mine = 2;
+  } catch (...) {
+    failure = std::current_exception();
+    mine = 1;
+  }
+  if (cout) std::cout.rdbuf(cout);
+  int first_failing = mine ? mpi.rank : mpi.size;
+  MPI_Allreduce(&mine, &status, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  const int me = first_failing;
+  MPI_Allreduce(&me, &first_failing, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (status != 0) {
+    if (mpi.rank == first_failing) {
+      message = errorMessage(program, failure,
+                             mpi.rank != 0 ? "rank " + std::to_string(mpi.rank) + ": " : "");
     }
-    if (cout) std::cout.rdbuf(cout);
-    int first_failing = mine ? mpi.rank : mpi.size, worst = 0;
-    MPI_Allreduce(&mine, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    const int me = first_failing;
-    MPI_Allreduce(&me, &first_failing, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    if (worst != 0) {
-      if (mpi.rank != first_failing) failure = nullptr;
-      else if (mpi.rank != 0 && worst == 1) {
-        failure = std::make_exception_ptr(
-            std::runtime_error("rank " + std::to_string(mpi.rank) + ": " + describeException(failure)));
+  } else if (job) {
+    // The same job everywhere: rank 0's fingerprint against each rank's.
+    const std::string fingerprint = job->fingerprint();
+    long long length = static_cast<long long>(fingerprint.size());
+    MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    std::string first(static_cast<std::size_t>(length), '\0');
+    if (mpi.rank == 0) first = fingerprint;
+    MPI_Bcast(first.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+    int same = first == fingerprint ? 1 : 0, all = 0;
+    MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    if (!all) {
+      status = 1;
+      if (mpi.rank == 0) {
+        message = program + ": error: the ranks built different jobs from the same arguments "
+                            "(are the input files the same on every host?)\n";
       }
-      status = worst;
-    } else if (!job) {
-      return 0;  // --help
-    } else {
-      // The same job everywhere: rank 0's fingerprint against each rank's.
-      std::string fingerprint = job->fingerprint();
-      long long length = static_cast<long long>(fingerprint.size());
-      MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
-      std::string first(static_cast<std::size_t>(length), '\0');
-      if (mpi.rank == 0) first = fingerprint;
-      MPI_Bcast(first.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
-      int same = first == fingerprint ? 1 : 0, all = 0;
-      MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-      if (!all) {
-        status = 1;
-        if (mpi.rank == 0) {
-          failure = std::make_exception_ptr(std::runtime_error(
-              "the ranks built different jobs from the same arguments (are the input files the "
-              "same on every host?)"));
-        }
-      } else if (options.dry_run) {
-        if (mpi.rank == 0) printDryRun(program, *job, options);
-      } else {
+    } else if (options.dry_run) {
+      if (mpi.rank == 0) {
         try {
-          std::string text;
-          if (mpi.rank == 0) {
-            status = coordinate(mpi, program, *job, options, &text);
-            if (status != 0) failure = std::make_exception_ptr(std::runtime_error(text));
-          } else {
-            status = work(*job, options);
-          }
-        } catch (const std::exception& e) {
-          // The protocol itself failed: the other ranks may wait for this one forever.
-          std::fprintf(stderr, "%s: error on rank %d: %s\n", program.c_str(), mpi.rank, e.what());
-          MPI_Abort(MPI_COMM_WORLD, 1);
+          printDryRun(program, *job, options);
+        } catch (...) {
+          message = errorMessage(program, std::current_exception(), "");
+          status = 1;
         }
+      }
+    } else {
+      try {
+        std::string text;
+        if (mpi.rank == 0) {
+          status = coordinate(mpi, program, *job, options, &text);
+          if (status != 0) message = program + ": error: " + text + "\n";
+        } else {
+          status = work(*job, options);
+        }
+      } catch (const std::exception& e) {
+        // The protocol itself failed: the other ranks may wait for this one forever.
+        std::fprintf(stderr, "%s: error on rank %d: %s\n", program.c_str(), mpi.rank, e.what());
+        MPI_Abort(MPI_COMM_WORLD, 1);
       }
     }
   }
-  if (failure) std::rethrow_exception(failure);
+  if (!message.empty()) {
+    std::fputs(message.c_str(), stderr);
+    std::fflush(stderr);
+  }
+  std::fflush(stdout);
+  MPI_Barrier(MPI_COMM_WORLD);
   return status;
 }
 
