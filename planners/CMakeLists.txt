@@ -11,6 +11,8 @@ cyclik_library(planners
   src/motion_plan_request.cpp
   src/multi_goal_rrt_connect.cpp
   src/path_simplifier.cpp
+  src/path_check.cpp
+  src/plan_statistics.cpp
 )
 target_include_directories(cyclik_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -27,7 +27,6 @@
 // validator's sphere states, fallbacks and exact states).
 // The problems are unpacked from their tarball into a temporary directory.
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/config.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -35,7 +34,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -56,6 +54,8 @@
 #include "cyclik/collision/sphere_model.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/planners/motion_plan_request.hpp"
+#include "cyclik/planners/path_check.hpp"
+#include "cyclik/planners/plan_statistics.hpp"
 #include "cyclik/planners/planning_setup.hpp"
 #include "support/mbm_problems.hpp"
 
@@ -83,20 +83,6 @@ const std::vector<Pipeline> kPipelines = {
 enum class GoalKind { kCartesian, kJoint };
 const char* goalName(GoalKind kind) { return kind == GoalKind::kCartesian ? "cartesian" : "joint"; }
 
-/// One run.
-struct Run {
-  int problem = 0;
-  ob::PlannerStatus::StatusType status = ob::PlannerStatus::UNKNOWN;
-  bool solved = false;
-  double planning_time = 0.0;
-  double simplification_time = 0.0;
-  double path_length = 0.0;
-  long states_checked = 0;
-  int path_states = 0;
-  bool valid = true;
-  std::string invalid_reason;
-};
-
 /// PlanResult's fields.
 struct Outcome {
   ob::PlannerStatus::StatusType status = ob::PlannerStatus::UNKNOWN;
@@ -117,84 +103,7 @@ Outcome planOnce(PlanningSetup& setup, double time_limit) {
   return out;
 }
 
-/// States the run checked: the validity checker's, plus the certified motion validator's sphere
-/// and exact states (its motions do not go through the checker).
-long statesChecked(const PlanningSetup& setup) {
-  long n = setup.validityChecker()->checks();
-  if (const auto* certified = dynamic_cast<const planners::CertifiedMotionValidator*>(
-          setup.motionValidator().get())) {
-    n += certified->sphereStates() + certified->exactStates();
-  }
-  return n;
-}
-
-/// The independent check of a returned path; empty if valid, else why not.
-class PathValidator {
- public:
-  PathValidator(const CollisionModel& model, const CollisionWorld& world)
-      : model_(model), data_(model, world), kinematics_(model.kinematics()) {}
-
-  std::string check(const std::vector<VectorXd>& path, const VectorXd& start, GoalKind kind,
-                    const VectorXd& q_goal, const Isometry3d& X_BG,
-                    const std::shared_ptr<planners::JointStateSpace>& space) {
-    const KinematicModel& km = model_.kinematics();
-    if (path.empty()) return "empty path";
-    if ((path.front() - start).cwiseAbs().maxCoeff() > 1e-9) return "does not start at the start";
-    if (kind == GoalKind::kJoint) {
-      if ((path.back() - q_goal).cwiseAbs().maxCoeff() > 1e-6) return "does not end at the goal";
-    } else {
-      forwardKinematics(km, kinematics_, path.back());
-      const double position = (kinematics_.X_BE.translation() - X_BG.translation()).norm();
-      const double angle =
-          Eigen::AngleAxisd(kinematics_.X_BE.linear().transpose() * X_BG.linear()).angle();
-      if (position > 1e-4 || angle > 1e-4) {
-        return "ends " + std::to_string(position) + " m, " + std::to_string(angle) +
-               " rad from the goal pose";
-      }
-    }
-    ob::ScopedState<> a(space), b(space);
-    for (size_t i = 0; i < path.size(); ++i) {
-      const VectorXd& q = path[i];
-      if ((q.array() < km.lowerLimits().array() - 1e-9).any() ||
-          (q.array() > km.upperLimits().array() + 1e-9).any()) {
-        return "state " + std::to_string(i) + " outside the limits";
-      }
-      if (isInCollision(model_, data_, q)) {
-        return "state " + std::to_string(i) + " in collision (" + pairs(q) + ")";
-      }
-      if (i == 0) continue;
-      // The motion from the previous state at 10x the planner's resolution (the segment count
-      // its motion validator uses for this pair), linear in joint space (no continuous joints).
-      space->setConfiguration(a.get(), path[i - 1]);
-      space->setConfiguration(b.get(), q);
-      const unsigned n = 10 * std::max(1u, space->validSegmentCount(a.get(), b.get()));
-      for (unsigned k = 1; k < n; ++k) {
-        const VectorXd qk = path[i - 1] + (q - path[i - 1]) * (static_cast<double>(k) / n);
-        if (isInCollision(model_, data_, qk)) {
-          return "motion " + std::to_string(i - 1) + "-" + std::to_string(i) + " in collision at " +
-                 std::to_string(k) + "/" + std::to_string(n) + " (" + pairs(qk) + ")";
-        }
-      }
-    }
-    return {};
-  }
-
- private:
-  /// The colliding pairs at q, as "link-obstacle, link-link".
-  std::string pairs(const VectorXd& q) {
-    std::string text;
-    for (const CollisionPair& p : collidingPairs(model_, data_, q)) {
-      if (!text.empty()) text += ", ";
-      text += model_.link(p.link).name + "-" +
-              (p.world ? data_.obstacleName(p.other) : model_.link(p.other).name);
-    }
-    return text;
-  }
-
-  const CollisionModel& model_;
-  CollisionData data_;
-  KinematicData kinematics_;
-};
+using planners::PlanRun;
 
 struct RowKey {
   std::string scenario, pipeline;
@@ -204,59 +113,9 @@ struct RowKey {
   }
 };
 
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double at = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<size_t>(std::floor(at));
-  const size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
+std::string planSummaryRow(const RowKey& key, const std::vector<PlanRun>& runs) {
+  return planners::planSummaryRow(key.scenario, key.pipeline, goalName(key.kind), runs);
 }
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  double s = 0.0;
-  for (const double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-std::string ms(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, seconds < 0.01 ? "%.3f" : "%.1f", 1e3 * seconds);
-  return text;
-}
-
-/// A Markdown row of the summary of `runs`.
-std::string summaryRow(const RowKey& key, const std::vector<Run>& runs) {
-  std::vector<double> plan, simplify, total, length, checked;
-  int solved = 0, invalid = 0;
-  for (const Run& r : runs) {
-    invalid += !r.valid;
-    if (!r.solved) continue;
-    ++solved;
-    plan.push_back(r.planning_time);
-    simplify.push_back(r.simplification_time);
-    total.push_back(r.planning_time + r.simplification_time);
-    length.push_back(r.path_length);
-    checked.push_back(static_cast<double>(r.states_checked));
-  }
-  char text[512];
-  std::snprintf(text, sizeof text,
-                "| %s | %s | %s | %d | %.1f %% | %s | %s | %s | %s | %s | %.3f | %.0f | %d |\n",
-                key.scenario.c_str(), key.pipeline.c_str(), goalName(key.kind),
-                static_cast<int>(runs.size()),
-                runs.empty() ? 0.0 : 100.0 * solved / static_cast<double>(runs.size()),
-                ms(quantile(plan, 0.5)).c_str(), ms(mean(plan)).c_str(),
-                ms(quantile(plan, 0.95)).c_str(), ms(quantile(simplify, 0.5)).c_str(),
-                ms(quantile(total, 0.5)).c_str(), quantile(length, 0.5), quantile(checked, 0.5),
-                invalid);
-  return text;
-}
-
-const char* const kTableHeader =
-    "| scenario | pipeline | goal | runs | solved | median planning (ms) | mean (ms) | p95 (ms) "
-    "| median simplification (ms) | median planning + simplification (ms) | median path length "
-    "(rad) | median states checked | invalid paths |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 std::string hostName() {
   char name[256] = {};
@@ -275,7 +134,7 @@ std::string nowText() {
 /// a run).
 void writeOmplLog(const std::string& file, const std::string& scenario, const std::string& start,
                   double seconds, double time_limit, unsigned seed,
-                  const std::map<RowKey, std::vector<Run>>& rows) {
+                  const std::map<RowKey, std::vector<PlanRun>>& rows) {
   std::ofstream out(file);
   out << "OMPL version " << OMPL_VERSION << "\n";
   out << "Experiment MotionBenchMaker Panda " << scenario << " (cyclik mbm_bench)\n";
@@ -306,7 +165,7 @@ void writeOmplLog(const std::string& file, const std::string& scenario, const st
            "simplification time REAL\nsimplified solution length REAL\ncollision checks "
            "INTEGER\nsolution states INTEGER\nvalid solution BOOLEAN\n";
     out << list.size() << " runs\n";
-    for (const Run& r : list) {
+    for (const PlanRun& r : list) {
       out << r.problem << "; " << r.solved << "; " << static_cast<int>(r.status) << "; "
           << r.planning_time << "; ";
       if (r.solved) {
@@ -400,7 +259,7 @@ int main(int argc, char** argv) {
                  1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t_spheres)
                            .count());
 
-    std::map<RowKey, std::vector<Run>> rows;
+    std::map<RowKey, std::vector<PlanRun>> rows;
     int invalid = 0;
     for (const std::string& scenario : scenarios) {
       const std::string start_text = nowText();
@@ -412,7 +271,7 @@ int main(int argc, char** argv) {
         KinematicData data(kinematics);
         forwardKinematics(kinematics, data, request.goal);
         const Isometry3d X_BG = data.X_BE;
-        PathValidator validator(*model, scene.world);
+        planners::PathChecker checker(*model, scene.world);
         for (const Pipeline& pipeline : kPipelines) {
           if (!only.empty() && std::find(only.begin(), only.end(), pipeline.name) == only.end()) {
             continue;
@@ -434,16 +293,16 @@ int main(int argc, char** argv) {
                                                       planners::JointGoal{request.goal, 1e-6},
                                                       request.start, options);
             PlanningSetup& setup = *made;
-            const long checks_before = statesChecked(setup);
+            const long checks_before = planners::statesChecked(setup);
             const Outcome o = planOnce(setup, time_limit);
-            Run run;
+            PlanRun run;
             run.problem = p;
             run.status = o.status;
             run.solved = o.exact;
             run.planning_time = o.planning_time;
             run.simplification_time = o.simplification_time;
             run.path_length = o.path_length;
-            run.states_checked = statesChecked(setup) - checks_before;
+            run.states_checked = planners::statesChecked(setup) - checks_before;
             if (std::getenv("MBM_DEBUG") != nullptr) {
               const auto* cv = dynamic_cast<const planners::CertifiedMotionValidator*>(
                   setup.motionValidator().get());
@@ -461,7 +320,9 @@ int main(int argc, char** argv) {
             run.path_states = static_cast<int>(o.path.size());
             if (o.exact) {
               run.invalid_reason =
-                  validator.check(o.path, request.start, kind, request.goal, X_BG, setup.space());
+                  kind == GoalKind::kJoint
+                      ? checker.checkToJoints(o.path, request.start, request.goal, setup.space())
+                      : checker.checkToPose(o.path, request.start, X_BG, setup.space());
               run.valid = run.invalid_reason.empty();
             }
             if (!run.valid) {
@@ -483,14 +344,14 @@ int main(int argc, char** argv) {
     }
 
     std::ostringstream table;
-    table << kTableHeader;
-    std::map<RowKey, std::vector<Run>> all;
+    table << planners::kPlanSummaryHeader;
+    std::map<RowKey, std::vector<PlanRun>> all;
     for (const auto& [key, list] : rows) {
-      table << summaryRow(key, list);
+      table << planSummaryRow(key, list);
       auto& merged = all[RowKey{"all", key.pipeline, key.kind}];
       merged.insert(merged.end(), list.begin(), list.end());
     }
-    for (const auto& [key, list] : all) table << summaryRow(key, list);
+    for (const auto& [key, list] : all) table << planSummaryRow(key, list);
     std::cout << table.str();
     if (!out_file.empty()) std::ofstream(out_file) << table.str();
     if (invalid > 0) {
