@@ -55,6 +55,7 @@ if(CYCLIK_BUILD_COLLISION)
 endif()
 if(CYCLIK_BUILD_PLANNERS)
   add_subdirectory(planners)
+  add_subdirectory(batch)
 endif()
 add_subdirectory(demos)  # each demo run once
 if(TARGET cyclik_tool)
