@@ -74,7 +74,7 @@ std::string digestOfFile(const std::string& path) {
 
 // ---- the chunk encoding: little-endian fixed-width integers, doubles by their bits ----
 
-constexpr char kMagic[8] = {'c', 'y', 'p', 'l', 'a', 'n', '0', '1'};
+constexpr char kMagic[8] = {'c', 'y', 'p', 'l', 'a', 'n', '0', '2'};
 
 class Writer {
  public:
@@ -150,6 +150,9 @@ struct RunRecord {
   PlanGoalKind goal = PlanGoalKind::kCartesian;
   int status = 0;  // ob::PlannerStatus::StatusType, or kInvalidProblem
   std::uint32_t seed = 0;
+  /// Ended by the planner's solution and, the simplification by its budget (not its time
+  /// limit), with a planner seeded by `seed`: the same in every run of the job.
+  bool reproducible = false;
   PlanRun run;
   std::string note;  // why the path is invalid, or why the problem could not be set up
   std::vector<VectorXd> path;
@@ -162,6 +165,7 @@ void encode(Writer& w, const RunRecord& r) {
   w.i64(static_cast<int>(r.goal));
   w.i64(r.status);
   w.u64(r.seed);
+  w.u64(r.reproducible);
   w.u64(r.run.solved);
   w.u64(r.run.valid);
   w.f64(r.run.planning_time);
@@ -186,6 +190,7 @@ RunRecord decodeRun(Reader& in) {
   r.goal = static_cast<PlanGoalKind>(goal);
   r.status = static_cast<int>(in.i64());
   r.seed = static_cast<std::uint32_t>(in.u64());
+  r.reproducible = in.u64() != 0;
   r.run.solved = in.u64() != 0;
   r.run.valid = in.u64() != 0;
   r.run.planning_time = in.f64();
@@ -518,6 +523,13 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
       record.run.simplification_time = r.simplification_time;
       record.run.path_length = r.exact ? r.path_length : 0.0;
       record.run.states_checked = planners::statesChecked(*setup) - checks_before;
+      // The bounded simplification ended by its time limit: budget spent before the checks were.
+      const bool simplified_by_time =
+          o.simplification == "ompl" ||
+          (o.simplification == "bounded" && r.simplify.budget_spent &&
+           r.simplify.motion_checks < options.simplify.max_motion_checks);
+      record.reproducible = r.exact && !simplified_by_time &&
+                            (o.planner == "multigoal_rrtconnect" || o.planner == "rrtconnect");
       if (r.exact) {
         record.path = r.path;
         record.run.path_states = static_cast<int>(r.path.size());
@@ -561,8 +573,8 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
   const std::string paths_name = fs::path(paths_dir).filename().string();
 
   std::string csv =
-      "problem,id,group,pipeline,goal,status,solved,valid,planning_time,simplification_time,"
-      "path_length,path_states,states_checked,seed,path_file,note\n";
+      "problem,id,group,pipeline,goal,status,solved,valid,reproducible,planning_time,"
+      "simplification_time,path_length,path_states,states_checked,seed,path_file,note\n";
   // The summary's rows: groups in order of first appearance, then pipelines, then goals.
   std::vector<std::string> groups;
   std::map<std::tuple<std::string, int, int>, std::vector<PlanRun>> rows;
@@ -582,6 +594,7 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
     csv += std::to_string(r.problem) + "," + csvField(p.id) + "," + csvField(p.group) + "," + tier +
            "," + goalKindName(r.goal) + "," + statusName(r.status) + "," +
            (r.run.solved ? "1" : "0") + "," + (r.run.valid ? "1" : "0") + "," +
+           (r.reproducible ? "1" : "0") + "," +
            fixed(r.run.planning_time, "%.6f") + "," + fixed(r.run.simplification_time, "%.6f") +
            "," + fixed(r.run.path_length, "%.9g") + "," + std::to_string(r.run.path_states) + "," +
            std::to_string(r.run.states_checked) + "," + std::to_string(r.seed) + "," + path_file +

@@ -31,7 +31,7 @@ constexpr int kProblems = 3;
 
 const std::vector<std::string> kColumns = {
     "problem",     "id",          "group",          "pipeline",  "goal",
-    "status",      "solved",      "valid",          "planning_time",
+    "status",      "solved",      "valid",          "reproducible", "planning_time",
     "simplification_time",        "path_length",    "path_states", "states_checked",
     "seed",        "path_file",   "note"};
 
@@ -52,6 +52,7 @@ class PlanJobMbm : public ::testing::Test {
     folder_ = std::filesystem::path(files_->request("table_pick", 1)).parent_path().string();
     batch::PlanJobOptions options;
     options.time_limit = 1.0;
+    options.simplify_time = 0.0;  // the budgets end the simplification: reproducible when solved
     options.problems_per_chunk = 2;
     job_ = batch::makePlanJob(batch::loadMbmProblems({folder_}, panda(), kProblems), options)
                .release();
@@ -107,20 +108,21 @@ TEST_F(PlanJobMbm, RowsParseAndEverySolvedPathPassesTheIndependentCheck) {
     EXPECT_EQ(row[2], "table_pick_panda");
     EXPECT_EQ(row[3], "meshes");
     EXPECT_EQ(row[4], i % 2 == 1 ? "cartesian" : "joint");
-    EXPECT_EQ(std::stoul(row[13]), batch::planProblemSeed(1, problem));
+    EXPECT_EQ(std::stoul(row[14]), batch::planProblemSeed(1, problem));
     if (row[6] != "1") {
-      EXPECT_TRUE(row[14].empty());
+      EXPECT_TRUE(row[15].empty());
       continue;
     }
     ++solved;
     EXPECT_EQ(row[5], "exact_solution");
-    EXPECT_EQ(row[7], "1") << row[15];
-    EXPECT_GT(std::stod(row[10]), 0.0);
+    EXPECT_EQ(row[7], "1") << row[16];
+    EXPECT_EQ(row[8], "1");  // reproducible: solved, the simplification without a time limit
+    EXPECT_GT(std::stod(row[11]), 0.0);
     // The path as `cyclik view --path` reads it, checked against the problem's own files.
-    ASSERT_FALSE(row[14].empty());
+    ASSERT_FALSE(row[15].empty());
     const std::vector<VectorXd> path =
-        viewer::loadPathCsv(out.file(row[14]), kinematics);
-    EXPECT_EQ(static_cast<int>(path.size()), std::stoi(row[11]));
+        viewer::loadPathCsv(out.file(row[15]), kinematics);
+    EXPECT_EQ(static_cast<int>(path.size()), std::stoi(row[12]));
     const MoveItScene scene = loadMoveItScene(files_->scene("table_pick", problem + 1));
     const planners::MotionPlanRequest request =
         planners::loadMotionPlanRequest(files_->request("table_pick", problem + 1), kinematics);
@@ -166,13 +168,13 @@ TEST_F(PlanJobMbm, AChunkFromAFreshWorkerEqualsTheSameChunkAfterAnother) {
   int compared = 0;
   for (size_t i = 1; i < before.size(); ++i) {
     if (before[i][0] != "2") continue;  // the problem of chunk 1
-    // Deterministic when the planner ends by its solution: every column but the two times.
-    if (before[i][6] != "1" || after[i][6] != "1") continue;
+    // Deterministic when reproducible: every column but the two times.
+    if (before[i][8] != "1" || after[i][8] != "1") continue;
     for (size_t c = 0; c < kColumns.size(); ++c) {
       if (kColumns[c] == "planning_time" || kColumns[c] == "simplification_time") continue;
       EXPECT_EQ(before[i][c], after[i][c]) << kColumns[c] << " of row " << i;
     }
-    EXPECT_EQ(readTextFile(a.file(before[i][14])), readTextFile(b.file(after[i][14])));
+    EXPECT_EQ(readTextFile(a.file(before[i][15])), readTextFile(b.file(after[i][15])));
     ++compared;
   }
   EXPECT_GE(compared, 1);
@@ -200,6 +202,7 @@ TEST_F(PlanJobMbm, CorruptChunkResultsAreRefusedNamingTheChunk) {
 TEST_F(PlanJobMbm, TheFingerprintFollowsTheInputsAndOptions) {
   batch::PlanJobOptions options;
   options.time_limit = 1.0;
+  options.simplify_time = 0.0;
   options.problems_per_chunk = 2;
   const auto same = batch::makePlanJob(batch::loadMbmProblems({folder_}, panda(), kProblems), options);
   EXPECT_EQ(same->fingerprint(), job_->fingerprint());

@@ -96,8 +96,8 @@ TEST(PlanList, RequestsJointValuesAndPosesArePlanned) {
     const auto& row = rows[i + 1];
     EXPECT_EQ(row[1], expected[i].first);
     EXPECT_EQ(row[4], expected[i].second);
-    EXPECT_EQ(row[6], "1") << row[1] << " " << row[4] << ": " << row[15];  // table_pick 1: easy
-    EXPECT_EQ(row[7], "1") << row[15];
+    EXPECT_EQ(row[6], "1") << row[1] << " " << row[4] << ": " << row[16];  // table_pick 1: easy
+    EXPECT_EQ(row[7], "1") << row[16];
   }
   // The request and the same values inline are the same problem, planned with the seeds of
   // their own indices: both end at the goal.
