@@ -26,7 +26,7 @@ std::unique_ptr<batch::Job> planJobFromArgs(const std::vector<std::string>& args
               "(--list, docs/batch_plan.md) for each --tier and goal kind, checks every path\n"
               "independently, and writes OUT (CSV, one row per run), OUT.paths/ (one path CSV\n"
               "per solved run, for cyclik view --path) and OUT.summary.md (the MBM table).");
-  p.repeated("--mbm", "DIR", "a folder of MBM problems (repeat for several)", &folders)
+  p.repeated("--mbm", "DIR", "a folder of MBM problems", &folders)
       .option("--list", "FILE.json", "a JSON list of problems", &list)
       .option("--urdf", "FILE", "the robot of the MBM folders (default: the folder's .urdf)",
               &robot.urdf)
@@ -36,7 +36,7 @@ std::unique_ptr<batch::Job> planJobFromArgs(const std::vector<std::string>& args
       .option("--time-limit", "S", "planning time limit per run (s)", &options.time_limit)
       .repeated("--tier", "T",
                 "a pipeline: meshes (FCL, discrete motion checks) or tiered (spheres, FCL "
-                "where they touch; certified motions); repeat for several (default meshes)",
+                "where they touch; certified motions); default meshes",
                 &tiers)
       .choice("--goal", {"cartesian", "joint", "both"},
               "the goal kinds: the tool pose (by IK), the joint goal, or both", &goal)
