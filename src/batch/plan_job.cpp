@@ -8,7 +8,10 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <stdlib.h>  // mkdtemp (POSIX)
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -261,11 +264,31 @@ class PlanJob;
 class PlanWorker : public ChunkWorker {
  public:
   explicit PlanWorker(const PlanJob& job) : job_(job) {}
+  ~PlanWorker() override {
+    std::error_code ignored;
+    if (!mesh_dir_.empty()) fs::remove_all(mesh_dir_, ignored);
+  }
+  PlanWorker(const PlanWorker&) = delete;
+  PlanWorker& operator=(const PlanWorker&) = delete;
   ChunkBytes run(std::int64_t index) override;
 
  private:
   void runProblem(std::int64_t index, std::vector<RunRecord>& out);
+  /// The worker's own folder for the STL files of MoveIt scenes' inline meshes (made when a
+  /// scene first needs it, removed with the worker).
+  const std::string& meshDir() {
+    if (mesh_dir_.empty()) {
+      std::string name = (fs::temp_directory_path() / "cyclik_plan_meshes_XXXXXX").string();
+      if (mkdtemp(name.data()) == nullptr) {
+        throw Error(name, "", std::string("cannot create a folder for scene meshes: ") +
+                                  std::strerror(errno));
+      }
+      mesh_dir_ = name;
+    }
+    return mesh_dir_;
+  }
   const PlanJob& job_;
+  std::string mesh_dir_;
 };
 
 class PlanJob : public Job {
@@ -432,7 +455,9 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
   try {
     if (!problem.scene.empty()) {
       if (endsWith(problem.scene, ".yaml") || endsWith(problem.scene, ".yml")) {
-        world = loadMoveItScene(problem.scene).world;
+        MoveItSceneOptions scene_options;
+        scene_options.mesh_dir = meshDir();
+        world = loadMoveItScene(problem.scene, scene_options).world;
       } else {
         SceneOptions scene_options;
         scene_options.package_dirs = job_.set().robots[static_cast<size_t>(problem.robot)].package_dirs;

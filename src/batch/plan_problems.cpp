@@ -320,13 +320,13 @@ PlanProblemSet loadMbmProblems(const std::vector<std::string>& folders, const Pl
     for (const fs::path& request : filesWithExtension(folder, ".yaml")) {
       const std::string stem = request.stem().string();
       if (stem.rfind("request", 0) != 0) continue;
+      if (first > 0 && count == first) break;
       const std::string number = stem.substr(7);
       const fs::path scene = folder / ("scene" + number + ".yaml");
       if (!fs::is_regular_file(scene)) {
         throw Error(request.string(), "", "no scene " + inQuotes(scene.filename().string()) +
                                               " beside the request");
       }
-      if (first > 0 && count == first) break;
       ++count;
       PlanProblem problem;
       problem.id = group + "/" + number;

@@ -107,6 +107,33 @@ TEST(PlanList, RequestsJointValuesAndPosesArePlanned) {
   EXPECT_NE(summary.find("| all | meshes | cartesian | 3 |"), std::string::npos);
 }
 
+TEST(PlanList, MoveItScenesWithInlineMeshesArePlannedIn) {
+  const test::ScratchDir dir("plan_list");
+  // A tetrahedron out of the arm's reach, as MoveIt writes meshes: inline in the YAML.
+  dir.write("scene.yaml", R"(world:
+  collision_objects:
+    - id: tetra
+      header: {frame_id: world}
+      meshes:
+        - vertices: [[2, 2, 0], [2.1, 2, 0], [2, 2.1, 0], [2, 2, 0.1]]
+          triangles: [{vertex_indices: [0, 1, 2]}, {vertex_indices: [0, 1, 3]},
+                      {vertex_indices: [0, 2, 3]}, {vertex_indices: [1, 2, 3]}]
+      mesh_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]
+)");
+  const std::string path = dir.write(
+      "list.json", list({R"({"id": "mesh", "scene": "scene.yaml", "start": )" +
+                         std::string(kStart7) +
+                         R"(, "goal": {"q": [0.3, -0.5, 0, -2.0, 0, 1.6, 0.8]}})"}));
+  batch::PlanJobOptions options;
+  options.goals = {batch::PlanGoalKind::kJoint};
+  const auto job = batch::makePlanJob(batch::loadPlanProblemList(path), options);
+  test::assembleFrom(*job, test::runChunks(*job), dir.file("runs.csv"));
+  const auto rows = test::readCsv(dir.file("runs.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][6], "1") << rows[1][16];
+  EXPECT_EQ(rows[1][7], "1") << rows[1][16];
+}
+
 /// The error of loading a list of `problems`.
 std::optional<Error> listError(const test::ScratchDir& dir, const std::vector<std::string>& problems) {
   const std::string path = dir.write("bad.json", list(problems));
