@@ -591,9 +591,11 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
     if (!in.atEnd()) in.fail("bytes after its last run");
   }
 
+  // OUT.paths/ holds this output's paths alone: the files of an earlier output are removed.
   const std::string paths_dir = path + ".paths";
   std::error_code ec;
-  fs::create_directories(paths_dir, ec);
+  fs::remove_all(paths_dir, ec);
+  if (!ec) fs::create_directories(paths_dir, ec);
   if (ec) throw Error(paths_dir, "", "cannot create the folder of paths: " + ec.message());
   const std::string paths_name = fs::path(paths_dir).filename().string();
 

@@ -123,7 +123,7 @@ struct PlanJobOptions {
 /// - OUT: the CSV, one row per run in problem order, then pipeline, then goal kind (columns in
 ///   docs/batch_plan.md);
 /// - OUT.paths/NNNNNN_TIER_GOAL.csv: the path of each solved run (planners::formatPathCsv()),
-///   NNNNNN the problem's index in the list;
+///   NNNNNN the problem's index in the list (the folder is emptied first);
 /// - OUT.summary.md: the summary table (per group, pipeline and goal, then over all groups),
 ///   also printed on standard output.
 /// @throws std::invalid_argument for options out of range or an empty set of problems;
