@@ -381,6 +381,10 @@ class PlanJob : public Job {
       if (p.robot < 0 || p.robot >= static_cast<int>(set_.robots.size())) {
         throw std::invalid_argument("plan job: problem '" + p.id + "' names no robot");
       }
+      if (p.request.empty() && (p.start.size() == 0 || (!p.goal_q && !p.goal_pose))) {
+        throw std::invalid_argument("plan job: problem '" + p.id +
+                                    "' has neither a request nor a start and a goal");
+      }
     }
   }
 
@@ -473,6 +477,11 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
   } catch (const Error& e) {
     throw Error(e.file(), "problem " + inQuotes(problem.id) + (e.element().empty() ? "" : ", " + e.element()),
                 e.message(), e.hint());
+  }
+  if (start.size() != kinematics.nq() || (goal_q && goal_q->size() != kinematics.nq())) {
+    throw Error(problem.source, "problem " + inQuotes(problem.id),
+                "the start or the joint goal does not have the chain's " +
+                    std::to_string(kinematics.nq()) + " values");
   }
   Isometry3d X_BG = Isometry3d::Identity();
   if (problem.goal_pose) {
