@@ -7,6 +7,11 @@ cyclik_library(batch
   chunk_store.cpp
   runner.cpp
   # reach
-  # plan
+  # plan: `cyclik batch plan`, the planning dataset job (plan_batch.hpp)
+  plan_problems.cpp
+  plan_job.cpp
 )
-target_link_libraries(cyclik_batch PUBLIC cyclik::planners Threads::Threads PRIVATE ZLIB::ZLIB)
+target_link_libraries(cyclik_batch PUBLIC cyclik::planners Threads::Threads
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# The library version recorded in the jobs' fingerprints.
+target_compile_definitions(cyclik_batch PRIVATE CYCLIK_VERSION="${PROJECT_VERSION}")
