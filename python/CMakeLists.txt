@@ -35,8 +35,10 @@ endif()
 
 # Split in a few files so that a change recompiles little (pybind11 compiles slowly).
 pybind11_add_module(cyclik_python MODULE NO_EXTRAS
-  src/module.cpp src/kinematics.cpp src/collision.cpp src/planners.cpp src/viewer.cpp)
-target_link_libraries(cyclik_python PRIVATE cyclik::planners cyclik_viewer cyclik_warnings)
+  src/module.cpp src/kinematics.cpp src/collision.cpp src/planners.cpp src/viewer.cpp
+  src/batch.cpp)
+target_link_libraries(cyclik_python PRIVATE cyclik::planners cyclik::batch cyclik_viewer
+  cyclik_warnings)
 set(CYCLIK_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cyclik)
 set_target_properties(cyclik_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CYCLIK_PYTHON_PACKAGE_DIR}

@@ -1,6 +1,6 @@
 # Type stub of the cyclik Python module (the extension cyclik._core), for editors and type
 # checkers. Poses are 4x4 float64 arrays, configurations 1-D float64 arrays, paths N x nq.
-from typing import Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -300,3 +300,11 @@ def viewer_available() -> bool: ...
 def view(robot: CollisionModel, path: Optional[ArrayLike] = None,
          world: Optional[CollisionWorld] = None, goals: Optional[Sequence[ArrayLike]] = None,
          out: str = "path.html", title: str = "cyclik") -> str: ...
+
+# Reachability maps (cyclik::batch): the file of `cyclik batch reach`.
+def read_reach_map(path: str) -> Dict[str, Any]: ...
+def make_reach_map(urdf: str, out: str, base: str = "", tip: str = "",
+                   resolution: float = 0.05, directions: int = 32, rolls: int = 1,
+                   attempts: int = 16, seed: int = 1, scene: str = "",
+                   self_collision: str = "auto", reached_bits: bool = False,
+                   png: str = "") -> None: ...

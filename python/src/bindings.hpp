@@ -51,5 +51,6 @@ void bindKinematics(py::module_& m);
 void bindCollision(py::module_& m);
 void bindPlanners(py::module_& m);
 void bindViewer(py::module_& m);
+void bindBatch(py::module_& m);
 
 }  // namespace cyclik::python

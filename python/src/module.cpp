@@ -1,6 +1,6 @@
 // The Python module cyclik._core (imported by the package cyclik): the exception types, the pose
 // conversions and the per-thread buffers; the bindings themselves are in kinematics.cpp,
-// collision.cpp, planners.cpp and viewer.cpp.
+// collision.cpp, planners.cpp, viewer.cpp and batch.cpp.
 
 #include <ompl/util/Console.h>
 
@@ -109,4 +109,5 @@ PYBIND11_MODULE(_core, m) {
   bindCollision(m);
   bindPlanners(m);
   bindViewer(m);
+  bindBatch(m);
 }

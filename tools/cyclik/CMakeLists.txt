@@ -16,3 +16,11 @@ set_target_properties(cyclik_tool PROPERTIES OUTPUT_NAME cyclik
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS cyclik_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `cyclik batch reach` (batch_reach.cpp: reachJobFromArgs) belongs in cyclik_tool beside the
+# runner batch.cpp that calls it; compiled here on its own until the two meet.
+if(TARGET cyclik::batch AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch.cpp)
+  add_library(cyclik_tool_batch_reach OBJECT batch_reach.cpp)
+  target_link_libraries(cyclik_tool_batch_reach PRIVATE cyclik_tool_args cyclik::batch
+    cyclik_warnings)
+endif()

@@ -69,7 +69,7 @@ struct ReachMapSpec {
   int rolls = 1;        ///< K turns of the tool about its z axis per direction
   double position_tolerance = 1e-4;     ///< m
   double orientation_tolerance = 1e-3;  ///< rad
-  int attempts = 4;                     ///< IK attempts (starts) per pose
+  int attempts = 16;                    ///< IK attempts (starts) per pose
   std::uint64_t seed = 1;
   bool store_reached = false;  ///< keep the per-pose reached bits (/reached)
 
