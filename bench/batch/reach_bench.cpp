@@ -71,6 +71,21 @@ int main(int argc, char** argv) {
                 static_cast<long long>(g.size[1]), static_cast<long long>(g.size[2]),
                 g.resolution, job.posesPerVoxel(), spec.attempts,
                 job.selfCollision() ? "on" : "off", load_s);
+    {
+      // The balance of the cut: IK queries per chunk (chunkWork()).
+      std::int64_t total = 0, most = 0, empty = 0;
+      for (std::int64_t c = 0; c < job.chunkCount(); ++c) {
+        const std::int64_t w = job.chunkWork(c);
+        total += w;
+        most = std::max(most, w);
+        empty += w == 0 ? 1 : 0;
+      }
+      std::printf("chunk work: %lld solves in %lld chunks, mean %.0f, max %lld, %lld without "
+                  "any\n",
+                  static_cast<long long>(total), static_cast<long long>(job.chunkCount()),
+                  static_cast<double>(total) / job.chunkCount(), static_cast<long long>(most),
+                  static_cast<long long>(empty));
+    }
     std::vector<std::int64_t> chunks;
     for (std::int64_t c = 0; c < job.chunkCount(); c += std::max<std::int64_t>(1, stride)) {
       chunks.push_back(c);

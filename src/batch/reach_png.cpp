@@ -25,21 +25,6 @@ constexpr Rgb kOutOfBound = {238, 238, 238};  // beyond the reach bound
 constexpr Rgb kNone = {190, 190, 190};        // inside it, no orientation reached
 constexpr Rgb kMarker = {220, 20, 20};        // the reach centre (first joint)
 
-/// Viridis at five stops, linearly between them; f in (0, 1].
-Rgb colour(double f) {
-  static const double stops[5][3] = {
-      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  const double t = std::clamp(f, 0.0, 1.0) * 4.0;
-  const int a = std::min(3, static_cast<int>(t));
-  const double u = t - a;
-  Rgb c{};
-  for (int i = 0; i < 3; ++i) {
-    c[static_cast<size_t>(i)] =
-        static_cast<std::uint8_t>(std::lround(stops[a][i] * (1 - u) + stops[a + 1][i] * u));
-  }
-  return c;
-}
-
 class Image {
  public:
   Image(int width, int height)
@@ -82,7 +67,7 @@ void drawPanel(const ReachMap& map, const Panel& p, int scale, Image& image) {
       ijk[static_cast<size_t>(third)] = p.fixed;
       const std::int64_t voxel = g.index(ijk[0], ijk[1], ijk[2]);
       const double f = map.fraction[static_cast<size_t>(voxel)];
-      Rgb c = colour(f);
+      Rgb c = reachColour(f);
       if (!(f > 0)) {
         const double d = (g.centre(ijk[0], ijk[1], ijk[2]) - map.info.reach_centre).norm();
         c = d > map.info.reach_radius ? kOutOfBound : kNone;
@@ -130,6 +115,20 @@ void writePng(Image& image, const std::string& path) {
 }
 
 }  // namespace
+
+Rgb reachColour(double f) {  // viridis at five stops, linearly between them
+  static const double stops[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  const double t = std::clamp(f, 0.0, 1.0) * 4.0;
+  const int a = std::min(3, static_cast<int>(t));
+  const double u = t - a;
+  Rgb c{};
+  for (int i = 0; i < 3; ++i) {
+    c[static_cast<size_t>(i)] =
+        static_cast<std::uint8_t>(std::lround(stops[a][i] * (1 - u) + stops[a + 1][i] * u));
+  }
+  return c;
+}
 
 void writeReachSlicesPng(const ReachMap& map, const std::string& path,
                          const ReachPictureOptions& options) {

@@ -10,8 +10,8 @@ target_include_directories(cyclik_tool_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cyclik_tool_args PRIVATE cyclik::kinematics cyclik_warnings)
 
 add_executable(cyclik_tool main.cpp command.cpp ik.cpp check.cpp plan.cpp view.cpp)
-target_link_libraries(cyclik_tool PRIVATE cyclik_tool_args cyclik::planners cyclik_viewer
-  cyclik_warnings)
+target_link_libraries(cyclik_tool PRIVATE cyclik_tool_args cyclik::planners cyclik::batch
+  cyclik_viewer cyclik_warnings)
 set_target_properties(cyclik_tool PROPERTIES OUTPUT_NAME cyclik
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

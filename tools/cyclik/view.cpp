@@ -1,13 +1,15 @@
 // cyclik view: writes the path viewer page (viewer/src/viewer_page.hpp), one self-contained HTML
 // file that opens offline: the robot's collision (or visual) geometry moving along a path file
 // written by `cyclik plan` (or standing at one configuration), the scene's obstacles, the goal
-// frame, the tool's trace, play/pause and a time slider.
+// frame, the tool's trace, play/pause and a time slider; with --reach, a reachability map's
+// voxels as points coloured by the fraction of orientations reached.
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "cyclik/batch/reach_map.hpp"
 #include "cyclik/collision/collision_model.hpp"
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/urdf/urdf_collision.hpp"
@@ -22,6 +24,9 @@ int runView(const std::vector<std::string>& args) {
   std::vector<double> q, goal;
   bool visual = false;
   int max_frames = 400;
+  std::string reach;
+  double reach_min = 0.0;
+  int reach_step = 1;
   ArgParser p("cyclik view",
               "Writes one self-contained HTML page (three.js inlined: it opens from the file,\n"
               "offline) showing the robot along a path written by cyclik plan (--path) or at\n"
@@ -34,12 +39,16 @@ int runView(const std::vector<std::string>& args) {
       .numbers("--goal", "X Y Z [ROLL PITCH YAW]", "goal frame to draw (m, degrees)", &goal, {3, 6})
       .flag("--visual", "show the <visual> geometry instead of the <collision> one", &visual)
       .option("--max-frames", "N", "animation frames at most (evenly spaced states)", &max_frames)
+      .option("--reach", "MAP.h5", "a reachability map (cyclik batch reach) to draw", &reach)
+      .option("--reach-min", "F", "draw the voxels reaching more than this fraction", &reach_min)
+      .option("--reach-step", "N", "draw every N-th voxel along each axis", &reach_step)
       .option("--title", "TEXT", "title of the page (default: the robot's name)", &title)
       .option("--out", "FILE", "the page to write", &out);
   robotOptions(p, &chain, &package_dirs);
   if (!p.parse(args)) return 0;
   if (!path_file.empty() && !q.empty()) throw p.error("give --path or --q, not both");
   if (max_frames < 2) throw p.error("--max-frames must be at least 2");
+  if (reach_step < 1) throw p.error("--reach-step must be at least 1");
 
   const KinematicModel model = loadUrdfModel(urdf, chain);
   UrdfGeometryOptions geometry;
@@ -62,6 +71,24 @@ int runView(const std::vector<std::string>& args) {
   viewer::ViewerOptions options;
   options.title = title.empty() ? robot.robotName() : title;
   options.max_frames = max_frames;
+  if (!reach.empty()) {
+    const batch::ReachMap map = batch::readReachMap(reach);
+    const batch::ReachGrid& g = map.grid;
+    for (std::int64_t i = 0; i < g.size[0]; i += reach_step) {
+      for (std::int64_t j = 0; j < g.size[1]; j += reach_step) {
+        for (std::int64_t k = 0; k < g.size[2]; k += reach_step) {
+          const double f = map.fraction[static_cast<size_t>(g.index(i, j, k))];
+          if (!(f > reach_min)) continue;
+          const auto c = batch::reachColour(f);
+          options.points.positions.push_back(g.centre(i, j, k));
+          options.points.colours.emplace_back(c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+        }
+      }
+    }
+    options.points.size = 0.8 * g.resolution * reach_step;
+    std::printf("reachability map %s: %zu voxels drawn\n", reach.c_str(),
+                options.points.positions.size());
+  }
   viewer::saveViewerPage(out, robot, world, path, goals, options);
   std::printf("viewer page of %s (%zu shapes, %d obstacles, %zu states) written to %s\n",
               robot.robotName().c_str(), robot.shapes().size(), world.size(), path.size(),

@@ -1,6 +1,6 @@
 // The cyclik path viewer, run after three.js (THREE) and OrbitControls are defined. It reads the
 // page's data (written by viewer/src/viewer_page.cpp): shapes of the robot with their pose at each
-// animation frame, meshes, obstacles, goal frames, the tool's trace. ?t=F (0 to 1) shows the path
+// animation frame, meshes, obstacles, goal frames, the tool's trace, coloured points. ?t=F (0 to 1) shows the path
 // at that fraction, paused; without it the animation plays once (Play again from the start).
 
 const data = JSON.parse(document.getElementById("cyclik-data").textContent);
@@ -89,6 +89,15 @@ data.goals.forEach(function (pose) {
 });
 const tool = new THREE.AxesHelper(0.6 * axisLength);
 scene.add(tool);
+
+// Coloured points (a reachability map's voxels, `cyclik view --reach`), squares of their size.
+if (data.points && data.points.positions.length > 0) {
+  const pointGeometry = new THREE.BufferGeometry();
+  pointGeometry.setAttribute("position", new THREE.Float32BufferAttribute(data.points.positions, 3));
+  pointGeometry.setAttribute("color", new THREE.Float32BufferAttribute(data.points.colours, 3));
+  scene.add(new THREE.Points(pointGeometry, new THREE.PointsMaterial(
+    { size: data.points.size, vertexColors: true, transparent: true, opacity: 0.6 })));
+}
 
 // The tool's trace through every state of the path.
 const traceGeometry = new THREE.BufferGeometry();

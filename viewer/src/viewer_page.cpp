@@ -144,12 +144,30 @@ json pageData(const CollisionModel& robot, const CollisionWorld& world,
   json goal_poses = json::array();
   for (const Isometry3d& X_BG : goals) goal_poses.push_back(poseJson(X_WB0 * X_BG));
 
+  json point_positions = json::array(), point_colours = json::array();
+  const ViewerPoints& points = options.points;
+  if (points.colours.size() != points.positions.size()) {
+    throw std::invalid_argument("viewer points: " + std::to_string(points.positions.size()) +
+                                " positions, " + std::to_string(points.colours.size()) +
+                                " colours");
+  }
+  for (size_t i = 0; i < points.positions.size(); ++i) {
+    const Vector3d p = X_WB0 * points.positions[i];
+    for (int k = 0; k < 3; ++k) {
+      point_positions.push_back(rounded(p[k]));
+      point_colours.push_back(std::round(points.colours[i][k] * 1000.0) / 1000.0);
+    }
+  }
+
   return {{"title", options.title},     {"robot", robot.robotName()},
           {"length", model.length()},   {"duration", options.duration},
           {"states", n},                {"shapes", std::move(shapes)},
           {"meshes", std::move(meshes)}, {"obstacles", std::move(obstacles)},
           {"frames", std::move(poses)}, {"tips", std::move(tips)},
-          {"trace", std::move(trace)},  {"goals", std::move(goal_poses)}};
+          {"trace", std::move(trace)},  {"goals", std::move(goal_poses)},
+          {"points", {{"positions", std::move(point_positions)},
+                      {"colours", std::move(point_colours)},
+                      {"size", points.size}}}};
 }
 
 }  // namespace

@@ -15,6 +15,14 @@
 
 namespace cyclik::viewer {
 
+/// Coloured points drawn as squares of `size` (m) in the base frame: a reachability map's
+/// voxels (`cyclik view --reach`).
+struct ViewerPoints {
+  std::vector<Vector3d> positions;
+  std::vector<Vector3d> colours;  ///< RGB in [0, 1], one per position
+  double size = 0.01;
+};
+
 struct ViewerOptions {
   std::string title = "cyclik";
   /// At most this many animation frames: a longer path is shown at evenly spaced states (the
@@ -22,6 +30,8 @@ struct ViewerOptions {
   int max_frames = 400;
   /// Seconds the animation of the whole path takes.
   double duration = 6.0;
+  /// Points to draw (none by default).
+  ViewerPoints points;
 };
 
 /// True if the build had three.js (viewer/node_modules, `npm ci --prefix viewer`).

@@ -105,6 +105,28 @@ TEST(ViewerPage, FramesSampleThePathKeepingItsEnds) {
   }
 }
 
+TEST(ViewerPage, CarriesColouredPoints) {
+  const KinematicModel model = loadUrdfModel(kKr16);
+  const CollisionModel robot = loadCollisionModel(kKr16, model);
+  const std::vector<VectorXd> path = straightPath(model, 2);
+  viewer::ViewerOptions options;
+  options.points.positions = {Vector3d(0.5, 0.25, 0.125), Vector3d(-0.5, 0, 1)};
+  options.points.colours = {Vector3d(1, 0, 0), Vector3d(0.25, 0.5, 0.75)};
+  options.points.size = 0.02;
+  if (!viewer::viewerAvailable()) return;
+  const nlohmann::json data = pageData(viewer::formatViewerPage(robot, {}, path, {}, options));
+  const nlohmann::json& points = data["points"];
+  ASSERT_EQ(points["positions"].size(), 6u);
+  EXPECT_EQ(points["positions"][4].get<double>(), 0.0);
+  EXPECT_EQ(points["positions"][5].get<double>(), 1.0);
+  EXPECT_EQ(points["colours"][3].get<double>(), 0.25);
+  EXPECT_EQ(points["size"].get<double>(), 0.02);
+  // Without points, an empty list.
+  EXPECT_TRUE(pageData(viewer::formatViewerPage(robot, {}, path, {}))["points"]["positions"].empty());
+  options.points.colours.pop_back();
+  EXPECT_THROW(viewer::formatViewerPage(robot, {}, path, {}, options), std::invalid_argument);
+}
+
 TEST(ViewerPage, RefusesEmptyAndMisshapenPaths) {
   const KinematicModel model = loadUrdfModel(kKr16);
   const CollisionModel robot = loadCollisionModel(kKr16, model);

@@ -117,6 +117,10 @@ void writeReachMap(const ReachMap& map, const std::string& path);
 /// read, a missing attribute or dataset, a dataset of the wrong type or shape.
 ReachMap readReachMap(const std::string& path);
 
+/// The colour of a fraction reached in the pictures: viridis (dark blue few, green half,
+/// yellow all), RGB 0 .. 255; f is clamped to [0, 1].
+std::array<std::uint8_t, 3> reachColour(double f);
+
 /// What writeReachSlicesPng() draws.
 struct ReachPictureOptions {
   /// Pixels per voxel side.
