@@ -113,6 +113,20 @@ bool poseMayBeReachable(const ReachBound& bound, const Isometry3d& X_BG,
   return distance <= bound.previous_radius + margin + c.norm() * orientation_tolerance;
 }
 
+namespace {
+
+/// n as a voxel count, refused beyond 2^31 before it could overflow the integer.
+std::int64_t voxels(double n, char axis) {
+  if (!(n < 2147483648.0)) {
+    throw std::invalid_argument(std::string("reach map: ") + axis +
+                                " holds more than 2^31 voxels: a coarser resolution or smaller "
+                                "bounds");
+  }
+  return static_cast<std::int64_t>(n);
+}
+
+}  // namespace
+
 ReachGrid reachGrid(const ReachMapSpec& spec, const ReachBound& bound) {
   ReachGrid grid;
   grid.resolution = spec.resolution;
@@ -120,13 +134,21 @@ ReachGrid reachGrid(const ReachMapSpec& spec, const ReachBound& bound) {
     grid.origin = spec.lower;
     for (int axis = 0; axis < 3; ++axis) {
       grid.size[static_cast<size_t>(axis)] =
-          static_cast<std::int64_t>(
-              std::floor((spec.upper[axis] - spec.lower[axis]) / spec.resolution + 1e-9)) + 1;
+          voxels(std::floor((spec.upper[axis] - spec.lower[axis]) / spec.resolution + 1e-9) + 1,
+                 "xyz"[axis]);
     }
   } else {
-    const auto m = static_cast<std::int64_t>(std::ceil(bound.tip_radius / spec.resolution));
+    const std::int64_t m = voxels(std::ceil(bound.tip_radius / spec.resolution), 'x');
     grid.origin = bound.centre - Vector3d::Constant(static_cast<double>(m) * spec.resolution);
     grid.size = {{2 * m + 1, 2 * m + 1, 2 * m + 1}};
+  }
+  const double total = static_cast<double>(grid.size[0]) * static_cast<double>(grid.size[1]) *
+                       static_cast<double>(grid.size[2]);
+  if (total > 2147483648.0) {
+    throw std::invalid_argument("reach map: a grid of " + std::to_string(grid.size[0]) + " x " +
+                                std::to_string(grid.size[1]) + " x " +
+                                std::to_string(grid.size[2]) +
+                                " voxels is beyond 2^31: a coarser resolution or smaller bounds");
   }
   return grid;
 }

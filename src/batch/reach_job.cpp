@@ -279,10 +279,6 @@ ReachJob::ReachJob(ReachMapSpec spec)
   }
   bound_ = computeReachBound(model_);
   grid_ = reachGrid(spec_, bound_);
-  require(grid_.voxelCount() <= (std::int64_t{1} << 31),
-          "a grid of " + std::to_string(grid_.size[0]) + " x " + std::to_string(grid_.size[1]) +
-              " x " + std::to_string(grid_.size[2]) +
-              " voxels is beyond 2^31: a coarser resolution or smaller bounds");
   orientations_ = reachOrientations(spec_.directions, spec_.rolls);
   rotations_.reserve(orientations_.size());
   for (const Eigen::Quaterniond& q : orientations_) rotations_.push_back(q.toRotationMatrix());

@@ -296,6 +296,8 @@ TEST(ReachJob, BadArgumentsAreNamed) {
   expectInvalid(spec, "bounds on y are inverted");
   spec = ur5Spec(1e-5, 4);
   expectInvalid(spec, "beyond 2^31");
+  spec = ur5Spec(1e-12, 4);
+  expectInvalid(spec, "more than 2^31 voxels");
   spec = ur5Spec(0.1, 4);
   spec.urdf = kRobotsDir + "/no_such_robot.urdf";
   EXPECT_THROW(ReachJob{spec}, Error);
