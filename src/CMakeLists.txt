@@ -47,7 +47,8 @@ endif()
 add_library(cyclik_cyclik INTERFACE)
 target_link_libraries(cyclik_cyclik INTERFACE cyclik_kinematics cyclik_urdf
   $<$<BOOL:${CYCLIK_BUILD_COLLISION}>:cyclik::collision>
-  $<$<BOOL:${CYCLIK_BUILD_PLANNERS}>:cyclik::planners>)
+  $<$<BOOL:${CYCLIK_BUILD_PLANNERS}>:cyclik::planners>
+  $<$<BOOL:${CYCLIK_BUILD_PLANNERS}>:cyclik::batch>)
 set_target_properties(cyclik_cyclik PROPERTIES EXPORT_NAME cyclik)
 add_library(cyclik::cyclik ALIAS cyclik_cyclik)
 
