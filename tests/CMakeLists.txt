@@ -55,8 +55,6 @@ if(CYCLIK_BUILD_COLLISION)
 endif()
 if(CYCLIK_BUILD_PLANNERS)
   add_subdirectory(planners)
-endif()
-if(TARGET cyclik::batch)
   add_subdirectory(batch)
 endif()
 add_subdirectory(demos)  # each demo run once
