@@ -278,7 +278,7 @@ void writeReachMap(const ReachMap& map, const std::string& path) {
   checkSizes(map, path);
   // Written beside the target and renamed over it: a reader never sees half a map.
   const std::string partial = path + ".partial";
-  {
+  try {
     Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
     H5Pset_obj_track_times(fcpl.get(), 0);  // the root group's time stamps
     Id file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
@@ -320,6 +320,10 @@ void writeReachMap(const ReachMap& map, const std::string& path) {
     if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) {
       throw Error(path, {}, "cannot write the file (HDF5 error)");
     }
+  } catch (...) {  // the file closed, nothing half-written is left
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw;
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
