@@ -6,7 +6,7 @@
 //
 //   reach_bench [--urdf FILE] [--tip LINK] [--resolution M] [--directions N] [--rolls K]
 //               [--attempts A] [--threads T] [--stride S] [--self auto|on|off] [--seed N]
-//               [--out MAP.h5] [--png FILE]
+//               [--rows-per-chunk R] [--out MAP.h5] [--png FILE]
 // Default: the UR5 (models/third_party/ur5, tip tool0), 2 cm, 32 directions, 2 threads,
 // every 20th chunk.
 
@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     else if (key == "--stride") stride = std::atoll(value.c_str());
     else if (key == "--seed") spec.seed = std::strtoull(value.c_str(), nullptr, 10);
     else if (key == "--scene") spec.scene = value;
+    else if (key == "--rows-per-chunk") spec.rows_per_chunk = std::atoi(value.c_str());
     else if (key == "--self") {
       spec.self_collision = value == "on"    ? ReachCollision::kOn
                             : value == "off" ? ReachCollision::kOff
@@ -106,11 +107,11 @@ int main(int argc, char** argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::int64_t poses = 0, rv = 0, rp = 0, solves = 0, reached = 0, attempts = 0;
-    const int nx = static_cast<int>(g.size[0]);
     for (std::int64_t c : chunks) {
       const ReachChunk r =
-          decodeReachChunk(results[static_cast<size_t>(c)], c, nx, job.posesPerVoxel());
-      poses += static_cast<std::int64_t>(nx) * job.posesPerVoxel();
+          decodeReachChunk(results[static_cast<size_t>(c)], c, job.chunkVoxels(c),
+                           job.posesPerVoxel());
+      poses += static_cast<std::int64_t>(job.chunkVoxels(c)) * job.posesPerVoxel();
       rv += r.rejected_by_voxel;
       rp += r.rejected_by_pose;
       solves += r.solves;

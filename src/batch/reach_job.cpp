@@ -79,6 +79,8 @@ ReachMapSpec validated(ReachMapSpec spec) {
   require(std::isfinite(spec.orientation_tolerance) && spec.orientation_tolerance > 0,
           "orientation tolerance = " + formatNumber(spec.orientation_tolerance) +
               " rad: it must be positive and finite");
+  require(spec.rows_per_chunk >= 1,
+          "rows per chunk = " + std::to_string(spec.rows_per_chunk) + ": at least 1 is needed");
   require(spec.acm_samples >= 1,
           "acm samples = " + std::to_string(spec.acm_samples) + ": at least 1 is needed");
   if (spec.bounds_given) {
@@ -136,14 +138,12 @@ class ReachWorker final : public ChunkWorker {
       throw std::out_of_range("reach map: chunk " + std::to_string(index) + " of " +
                               std::to_string(job_.chunkCount()));
     }
-    const std::int64_t j = index % grid.size[1];
-    const std::int64_t k = index / grid.size[1];
     const int poses = job_.posesPerVoxel();
     const ReachMapSpec& spec = job_.spec();
     const ReachBound& bound = job_.bound();
     ReachChunk chunk;
     chunk.index = index;
-    chunk.voxels = static_cast<int>(grid.size[0]);
+    chunk.voxels = job_.chunkVoxels(index);
     chunk.poses_per_voxel = poses;
     chunk.has_reached = spec.store_reached;
     const auto voxels = static_cast<size_t>(chunk.voxels);
@@ -152,10 +152,14 @@ class ReachWorker final : public ChunkWorker {
     chunk.manipulability_max.assign(voxels, 0.0);
     const int bytes_per_voxel = (poses + 7) / 8;
     if (chunk.has_reached) chunk.reached.assign(voxels * static_cast<size_t>(bytes_per_voxel), 0);
-    std::fill(warm_valid_.begin(), warm_valid_.end(), 0);  // no warm start across chunks
-
+    const std::int64_t first = job_.firstRow(index);
+    for (std::int64_t row = first; row < first + job_.chunkRows(index); ++row) {
+    const std::int64_t j = row % grid.size[1];
+    const std::int64_t k = row / grid.size[1];
+    // Warm starts run along the row only: the map does not depend on the rows per chunk.
+    std::fill(warm_valid_.begin(), warm_valid_.end(), 0);
     for (std::int64_t i = 0; i < grid.size[0]; ++i) {
-      const auto v = static_cast<size_t>(i);
+      const auto v = static_cast<size_t>((row - first) * grid.size[0] + i);
       if ((grid.centre(i, j, k) - bound.centre).norm() >
           bound.tip_radius + spec.position_tolerance) {
         chunk.rejected_by_voxel += poses;
@@ -206,6 +210,7 @@ class ReachWorker final : public ChunkWorker {
       chunk.count[v] = static_cast<std::uint16_t>(reached);
       chunk.manipulability_mean[v] = reached > 0 ? sum / reached : 0.0;
       chunk.manipulability_max[v] = max;
+    }
     }
     return chunk;
   }
@@ -300,7 +305,8 @@ ReachJob::ReachJob(ReachMapSpec spec)
                  ";orientation_tolerance=" + n(spec_.orientation_tolerance) +
                  ";attempts=" + std::to_string(spec_.attempts) +
                  ";seed=" + std::to_string(spec_.seed) +
-                 ";reached_bits=" + (spec_.store_reached ? "1" : "0");
+                 ";reached_bits=" + (spec_.store_reached ? "1" : "0") +
+                 ";rows_per_chunk=" + std::to_string(spec_.rows_per_chunk);
 }
 
 ReachJob::~ReachJob() = default;
@@ -318,10 +324,28 @@ std::uint64_t ReachJob::poseSeed(std::int64_t voxel, int pose) const {
   return mix(spec_.seed ^ mix(global));
 }
 
+std::int64_t ReachJob::chunkCount() const {
+  const std::int64_t rows = grid_.size[1] * grid_.size[2];
+  return (rows + spec_.rows_per_chunk - 1) / spec_.rows_per_chunk;
+}
+
+std::int64_t ReachJob::firstRow(std::int64_t index) const { return index * spec_.rows_per_chunk; }
+
+int ReachJob::chunkRows(std::int64_t index) const {
+  const std::int64_t rows = grid_.size[1] * grid_.size[2];
+  return static_cast<int>(std::min<std::int64_t>(spec_.rows_per_chunk, rows - firstRow(index)));
+}
+
+int ReachJob::chunkVoxels(std::int64_t index) const {
+  return chunkRows(index) * static_cast<int>(grid_.size[0]);
+}
+
 std::int64_t ReachJob::chunkWork(std::int64_t index) const {
-  const std::int64_t j = index % grid_.size[1];
-  const std::int64_t k = index / grid_.size[1];
   std::int64_t work = 0;
+  const std::int64_t first = firstRow(index);
+  for (std::int64_t row = first; row < first + chunkRows(index); ++row) {
+  const std::int64_t j = row % grid_.size[1];
+  const std::int64_t k = row / grid_.size[1];
   for (std::int64_t i = 0; i < grid_.size[0]; ++i) {
     if ((grid_.centre(i, j, k) - bound_.centre).norm() >
         bound_.tip_radius + spec_.position_tolerance) {
@@ -333,6 +357,7 @@ std::int64_t ReachJob::chunkWork(std::int64_t index) const {
         ++work;
       }
     }
+  }
   }
   return work;
 }
@@ -379,18 +404,18 @@ ReachMap ReachJob::assembleMap(const ChunkReader& chunks) const {
   if (spec_.store_reached) map.reached.assign(voxels * bytes_per_voxel, 0);
   const auto nx = static_cast<int>(grid_.size[0]);
   for (std::int64_t c = 0; c < chunkCount(); ++c) {
-    const ReachChunk chunk = decodeReachChunk(chunks(c), c, nx, poses);
+    const ReachChunk chunk = decodeReachChunk(chunks(c), c, chunkVoxels(c), poses);
     if (chunk.has_reached != spec_.store_reached) {
       throw Error("", "reach chunk " + std::to_string(c),
                   "the chunk result has the reached bits " +
                       std::string(chunk.has_reached ? "though the job keeps none"
                                                     : "missing"));
     }
-    const std::int64_t j = c % grid_.size[1];
-    const std::int64_t k = c / grid_.size[1];
-    for (int i = 0; i < nx; ++i) {
-      const auto v = static_cast<size_t>(grid_.index(i, j, k));
-      const auto s = static_cast<size_t>(i);
+    for (int s_int = 0; s_int < chunk.voxels; ++s_int) {
+      const std::int64_t row = firstRow(c) + s_int / nx;
+      const auto v = static_cast<size_t>(grid_.index(s_int % nx, row % grid_.size[1],
+                                                     row / grid_.size[1]));
+      const auto s = static_cast<size_t>(s_int);
       map.count[v] = chunk.count[s];
       map.fraction[v] = static_cast<double>(chunk.count[s]) / poses;
       map.manipulability_mean[v] = chunk.manipulability_mean[s];

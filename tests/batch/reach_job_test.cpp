@@ -152,11 +152,13 @@ void checkClosure(const ReachJob& job, const std::vector<std::int64_t>& chunks, 
     const ReachChunk chunk = job.solveChunk(c, &solutions);
     std::map<std::int64_t, std::vector<const ReachSolution*>> by_voxel;
     for (const ReachSolution& s : solutions) by_voxel[s.voxel].push_back(&s);
-    const std::int64_t j = c % g.size[1], k = c / g.size[1];
-    for (std::int64_t i = 0; i < g.size[0]; ++i) {
+    ASSERT_EQ(chunk.voxels, job.chunkRows(c) * g.size[0]);
+    for (int n = 0; n < chunk.voxels; ++n) {
+      const std::int64_t row = job.firstRow(c) + n / g.size[0];
+      const std::int64_t i = n % g.size[0], j = row % g.size[1], k = row / g.size[1];
       const std::int64_t voxel = g.index(i, j, k);
       const auto& found = by_voxel[voxel];
-      ASSERT_EQ(chunk.count[static_cast<size_t>(i)], found.size());
+      ASSERT_EQ(chunk.count[static_cast<size_t>(n)], found.size());
       double sum = 0, max = 0;
       for (const ReachSolution* s : found) {
         const Isometry3d X_BG = job.goal(i, j, k, s->pose);
@@ -169,15 +171,15 @@ void checkClosure(const ReachJob& job, const std::vector<std::int64_t>& chunks, 
         computeTipJacobian(model, data);
         const Eigen::JacobiSVD<Matrix6Xd> svd(data.J);
         double product = 1;
-        for (int n = 0; n < svd.singularValues().size(); ++n) product *= svd.singularValues()[n];
+        for (int m = 0; m < svd.singularValues().size(); ++m) product *= svd.singularValues()[m];
         EXPECT_NEAR(s->manipulability, product, 1e-9 * (1 + product));
         sum += s->manipulability;
         max = std::max(max, s->manipulability);
         ++*checked;
       }
       if (!found.empty()) {
-        EXPECT_NEAR(chunk.manipulability_mean[static_cast<size_t>(i)], sum / found.size(), 1e-12);
-        EXPECT_EQ(chunk.manipulability_max[static_cast<size_t>(i)], max);
+        EXPECT_NEAR(chunk.manipulability_mean[static_cast<size_t>(n)], sum / found.size(), 1e-12);
+        EXPECT_EQ(chunk.manipulability_max[static_cast<size_t>(n)], max);
       }
     }
   }
@@ -196,6 +198,7 @@ TEST(ReachJob, EveryReachedPoseIsReachedCollisionFree) {
 
 TEST(ReachJob, InASceneSolutionsAreFreeOfTheObstacles) {
   ReachMapSpec spec = ur5Spec(0.1, 8);
+  spec.rows_per_chunk = 3;  // chunks of several rows, the last one shorter
   spec.scene = writeScene("reach_scene.json");
   spec.bounds_given = true;
   spec.lower = Vector3d(0.2, -0.4, 0.0);
@@ -246,6 +249,27 @@ TEST(ReachJob, AChunkDoesNotDependOnWhatTheWorkerDidBefore) {
   EXPECT_EQ(ReachJob(ur5Spec(0.1, 6)).makeWorker()->run(middle), alone);
 }
 
+TEST(ReachJob, RowsPerChunkDoNotChangeTheMap) {
+  ReachMapSpec spec = ur5Spec(0.15, 5);
+  spec.store_reached = true;
+  const ReachJob rows(spec);
+  spec.rows_per_chunk = 4;
+  const ReachJob blocks(spec);
+  EXPECT_EQ(blocks.chunkCount(), (rows.chunkCount() + 3) / 4);
+  EXPECT_EQ(blocks.chunkRows(blocks.chunkCount() - 1), rows.chunkCount() % 4 == 0 ? 4 : rows.chunkCount() % 4);
+  EXPECT_NE(blocks.fingerprint(), rows.fingerprint());
+  std::int64_t work = 0;
+  for (std::int64_t c = 0; c < blocks.chunkCount(); ++c) work += blocks.chunkWork(c);
+  const ReachMap a = test::computeMap(rows), b = test::computeMap(blocks);
+  EXPECT_EQ(work, a.info.solves);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.manipulability_mean, b.manipulability_mean);
+  EXPECT_EQ(a.manipulability_max, b.manipulability_max);
+  EXPECT_EQ(a.reached, b.reached);
+  EXPECT_EQ(a.info.solves, b.info.solves);
+  EXPECT_EQ(a.info.ik_attempts, b.info.ik_attempts);
+}
+
 TEST(ReachJob, TheFingerprintNamesEveryParameter) {
   const ReachJob a(ur5Spec(0.2, 4));
   EXPECT_EQ(a.fingerprint(), ReachJob(ur5Spec(0.2, 4)).fingerprint());
@@ -286,6 +310,9 @@ TEST(ReachJob, BadArgumentsAreNamed) {
   spec = ur5Spec(0.1, 4);
   spec.attempts = 0;
   expectInvalid(spec, "attempts = 0");
+  spec = ur5Spec(0.1, 4);
+  spec.rows_per_chunk = 0;
+  expectInvalid(spec, "rows per chunk = 0");
   spec = ur5Spec(0.1, 4);
   spec.position_tolerance = 0;
   expectInvalid(spec, "position tolerance");

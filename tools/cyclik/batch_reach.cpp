@@ -48,6 +48,9 @@ std::unique_ptr<batch::Job> reachJobFromArgs(const std::vector<std::string>& arg
            &self_collision);
   p.flag("--reached-bits", "keep which orientations each voxel reaches (/reached)",
          &spec.store_reached);
+  p.option("--rows-per-chunk", "N",
+           "x-rows of voxels per chunk (more for many ranks; the map is the same)",
+           &spec.rows_per_chunk);
   p.option("--png", "FILE", "also write a picture of the map (mid-planes, PNG)", &spec.png);
   batchRunOptions(p, options);
   if (!p.parse(args)) return nullptr;

@@ -5,10 +5,11 @@
 /// reach bound does not reject, collision-free when self or scene collision is on. Its output
 /// is a map file (reach_map.hpp).
 ///
-/// Chunks: one x-row of voxels (fixed j, k) per chunk, index k * ny + j: a cut of the grid that
-/// depends on the spec alone. Inside a chunk the voxels are solved in order of i, each
-/// orientation warm-started from the last solution of the same orientation in the chunk (never
-/// across chunks); the IK's random restarts are seeded from the spec's seed and the pose's
+/// Chunks: rows_per_chunk x-rows of voxels (row k * ny + j: fixed j, k) per chunk, in row order:
+/// a cut of the grid that depends on the spec alone. Inside a row the voxels are solved in order
+/// of i, each orientation warm-started from the last solution of the same orientation in the row
+/// (never across rows, hence never across chunks, and the map does not depend on the rows per
+/// chunk); the IK's random restarts are seeded from the spec's seed and the pose's
 /// global index, and its budget is the attempt cap alone (no clock), so a chunk's result
 /// depends on the job and its index only.
 ///
@@ -72,6 +73,8 @@ struct ReachMapSpec {
   int attempts = 16;                    ///< IK attempts (starts) per pose
   std::uint64_t seed = 1;
   bool store_reached = false;  ///< keep the per-pose reached bits (/reached)
+  /// x-rows of voxels per chunk: more for many ranks (fewer, bigger chunks); the map is the same.
+  int rows_per_chunk = 1;
 
   /// Written by assemble() beside the map when not empty: writeReachSlicesPng(). Not part of
   /// the result (nor of the fingerprint).
@@ -147,7 +150,7 @@ struct ReachSolution {
 class ReachJob : public Job {
  public:
   /// @throws std::invalid_argument naming the parameter for a resolution that is not positive
-  /// and finite, directions or rolls < 1, attempts < 1, tolerances not positive, bounds with
+  /// and finite, directions or rolls < 1, attempts < 1, rows per chunk < 1, tolerances not positive, bounds with
   /// lower > upper on some axis or not finite, a grid of more than 2^31 voxels or more than
   /// 65535 orientations; cyclik::Error for input files that do not load.
   explicit ReachJob(ReachMapSpec spec);
@@ -155,7 +158,7 @@ class ReachJob : public Job {
 
   std::string kind() const override { return "reach"; }
   std::string fingerprint() const override { return fingerprint_; }
-  std::int64_t chunkCount() const override { return grid_.size[1] * grid_.size[2]; }
+  std::int64_t chunkCount() const override;
   /// The IK queries of the chunk: its poses that the reach bound does not reject.
   std::int64_t chunkWork(std::int64_t index) const override;
   std::string workUnit() const override { return "solves"; }
@@ -169,6 +172,12 @@ class ReachJob : public Job {
   /// Chunk `index` as a fresh worker computes it, with the solution of every reached pose (for
   /// checks; run() keeps only the summary).
   ReachChunk solveChunk(std::int64_t index, std::vector<ReachSolution>* solutions) const;
+
+  /// The first row (k * ny + j) of chunk `index`, its rows, its voxels (rows * nx, the row's
+  /// voxels in order of i, row after row).
+  std::int64_t firstRow(std::int64_t index) const;
+  int chunkRows(std::int64_t index) const;
+  int chunkVoxels(std::int64_t index) const;
 
   const ReachMapSpec& spec() const { return spec_; }
   const ReachGrid& grid() const { return grid_; }
