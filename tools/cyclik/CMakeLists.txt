@@ -40,27 +40,8 @@ endif()
 target_link_libraries(cyclik_tool_batch PUBLIC cyclik_tool_args cyclik::batch
   PRIVATE cyclik_warnings)
 
-# The kinds of job of `cyclik batch`, a file each. While issue 15 is merged, a kind whose file
-# is not in the tree yet is a stand-in that says so.
-set(_cyclik_batch_kinds)
-foreach(kind reach plan)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/batch_${kind}.cpp)
-    list(APPEND _cyclik_batch_kinds batch_${kind}.cpp)
-  else()
-    set(_stub ${CMAKE_CURRENT_BINARY_DIR}/batch_${kind}_missing.cpp)
-    # file(CONFIGURE) writes it only when its content changes (no rebuild, no re-configure).
-    file(CONFIGURE OUTPUT ${_stub} CONTENT
-      "#include \"batch.hpp\"\n#include \"cyclik/kinematics/error.hpp\"\n\
-namespace cyclik::tool {\nstd::unique_ptr<batch::Job> @kind@JobFromArgs(\n\
-    const std::vector<std::string>&, BatchRunOptions*) {\n\
-  throw Error({}, \"@kind@\", \"this cyclik was built without cyclik batch @kind@\");\n}\n\
-}  // namespace cyclik::tool\n" @ONLY)
-    list(APPEND _cyclik_batch_kinds ${_stub})
-  endif()
-endforeach()
-
 add_executable(cyclik_tool main.cpp command.cpp ik.cpp check.cpp plan.cpp view.cpp
-  batch_kinds.cpp ${_cyclik_batch_kinds})
+  batch_kinds.cpp batch_reach.cpp batch_plan.cpp)
 target_link_libraries(cyclik_tool PRIVATE cyclik_tool_args cyclik_tool_batch cyclik::planners
   cyclik_viewer cyclik_warnings)
 set_target_properties(cyclik_tool PROPERTIES OUTPUT_NAME cyclik
