@@ -64,7 +64,8 @@ if(TARGET cyclik_batch_toy)
      printf '%s\\n' \"$out\"; [ $rc -eq 1 ] &&
      printf '%s' \"$out\" | grep -q \"bad_hostfile: line 2: 'slots=many'\""
     $<TARGET_FILE:cyclik_batch_toy> ${CMAKE_CURRENT_BINARY_DIR} ${_data})
-# Tests of cyclik::batch.
+endif()
+
 # plan: the planning dataset job (`cyclik batch plan`) on MBM problems (the vendored tarball,
 # unpacked by tests/support/mbm_problems.hpp) and on JSON lists; paths re-read with the viewer's
 # reader, as `cyclik view --path` reads them; planners::PathChecker on paths it must refuse.
@@ -92,7 +93,9 @@ if(TARGET cyclik_tool_batch)
     set_tests_properties(cyclik_batch_plan_tool PROPERTIES TIMEOUT 120
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endif()
-# Tests of cyclik::batch's reachability map: the job (bound, orientations, closure, chunk
+endif()
+
+# reach: tests of cyclik::batch's reachability map: the job (bound, orientations, closure, chunk
 # independence, arguments) and its file (HDF5 round trip, identical bytes, refused files, PNG).
 enable_language(C)  # FindHDF5 checks its C compiler wrapper with a C test program
 find_package(HDF5 REQUIRED COMPONENTS C)
