@@ -104,7 +104,7 @@ cyclik_add_test(cyclik_batch_reach_test
   LIBRARIES cyclik::batch cyclik::collision cyclik::urdf ${HDF5_C_LIBRARIES})
 target_include_directories(cyclik_batch_reach_test PRIVATE ${HDF5_C_INCLUDE_DIRS})
 
-# `cyclik batch reach` through the runner (H7's run_batch_test.py, defined in this file's runner
+# `cyclik batch reach` through the runner (run_batch_test.py, defined in this file's runner
 # part): the same map on 1 and 3 threads and on 1 and 2 ranks, killed and resumed, another job's
 # store and foreign files refused (16 s here).
 if(COMMAND cyclik_add_batch_run_test AND TARGET cyclik_tool)
