@@ -8,6 +8,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
 
 cyclik_library(batch
+  # shared: the little-endian chunk encoding, CRC-32 and file digests, seeds (byte_codec.hpp)
+  byte_codec.cpp
   # runner
   chunk_store.cpp
   runner.cpp

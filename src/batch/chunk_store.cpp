@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +13,7 @@
 #include <system_error>
 #include <utility>
 
+#include "byte_codec.hpp"
 #include "cyclik/kinematics/error.hpp"
 
 namespace cyclik::batch {
@@ -28,28 +28,6 @@ constexpr std::size_t kKindSize = 16;  // the kind, zero-padded
 constexpr const char* kManifest = "manifest";
 constexpr const char* kManifestTitle = "cyclik batch chunk store";
 constexpr const char* kTempPrefix = ".tmp-";
-
-std::uint32_t crc32Of(const void* data, std::size_t size) {
-  // zlib's crc32 takes an unsigned int length: feed it in pieces.
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* bytes = static_cast<const Bytef*>(data);
-  while (size > 0) {
-    const auto piece = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
-    crc = crc32(crc, bytes, piece);
-    bytes += piece;
-    size -= piece;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
-
-void putLe(std::uint8_t* out, std::uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out[i] = static_cast<std::uint8_t>(value >> (8 * i));
-}
-std::uint64_t getLe(const std::uint8_t* in, int bytes) {
-  std::uint64_t value = 0;
-  for (int i = 0; i < bytes; ++i) value |= static_cast<std::uint64_t>(in[i]) << (8 * i);
-  return value;
-}
 
 std::string systemReason(int error) { return std::generic_category().message(error); }
 

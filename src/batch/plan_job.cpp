@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "byte_codec.hpp"
 #include "cyclik/batch/plan_batch.hpp"
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/collision/moveit_scene.hpp"
@@ -49,102 +50,16 @@ using planners::PlanningOptions;
 using planners::PlanningSetup;
 using planners::PlanRun;
 
-// ---- seeds, digests ----
-
-std::uint64_t splitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+// ---- seeds ----
 
 /// Seed `stream` (0 planner, 1 goal sampler, 2 simplifier) of problem `index`.
 std::uint64_t runSeed(std::uint64_t seed, std::int64_t index, std::uint64_t stream) {
-  return splitMix64(splitMix64(seed) ^ splitMix64(static_cast<std::uint64_t>(index) * 3 + stream));
-}
-
-/// 64-bit FNV-1a of a file's contents, as 16 hex digits.
-std::string digestOfFile(const std::string& path) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : readTextFile(path)) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
+  return mixSeed(mixSeed(seed) ^ mixSeed(static_cast<std::uint64_t>(index) * 3 + stream));
 }
 
 // ---- the chunk encoding: little-endian fixed-width integers, doubles by their bits ----
 
 constexpr char kMagic[8] = {'c', 'y', 'p', 'l', 'a', 'n', '0', '2'};
-
-class Writer {
- public:
-  void u64(std::uint64_t x) {
-    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(x >> (8 * i)));
-  }
-  void i64(std::int64_t x) { u64(static_cast<std::uint64_t>(x)); }
-  void f64(double x) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    u64(bits);
-  }
-  void text(const std::string& s) {
-    u64(s.size());
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
-  }
-  void raw(const char* data, size_t n) { bytes_.insert(bytes_.end(), data, data + n); }
-  ChunkBytes take() { return std::move(bytes_); }
-
- private:
-  ChunkBytes bytes_;
-};
-
-class Reader {
- public:
-  Reader(const ChunkBytes& bytes, std::int64_t chunk) : bytes_(bytes), chunk_(chunk) {}
-  std::uint64_t u64() {
-    need(8);
-    std::uint64_t x = 0;
-    for (int i = 0; i < 8; ++i) x |= static_cast<std::uint64_t>(bytes_[at_ + i]) << (8 * i);
-    at_ += 8;
-    return x;
-  }
-  std::int64_t i64() { return static_cast<std::int64_t>(u64()); }
-  double f64() {
-    const std::uint64_t bits = u64();
-    double x;
-    std::memcpy(&x, &bits, sizeof x);
-    return x;
-  }
-  std::string text() {
-    const std::uint64_t n = u64();
-    need(n);
-    std::string s(bytes_.begin() + static_cast<std::ptrdiff_t>(at_),
-                  bytes_.begin() + static_cast<std::ptrdiff_t>(at_ + n));
-    at_ += n;
-    return s;
-  }
-  bool magic() {
-    need(sizeof kMagic);
-    const bool same = std::memcmp(bytes_.data() + at_, kMagic, sizeof kMagic) == 0;
-    at_ += sizeof kMagic;
-    return same;
-  }
-  bool atEnd() const { return at_ == bytes_.size(); }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw Error("", "chunk " + std::to_string(chunk_), "the result does not decode: " + why);
-  }
-
- private:
-  void need(std::uint64_t n) const {
-    if (n > bytes_.size() - at_) fail("it ends early");
-  }
-  const ChunkBytes& bytes_;
-  std::int64_t chunk_;
-  size_t at_ = 0;
-};
 
 /// One run of a chunk, as encoded.
 struct RunRecord {
@@ -162,7 +77,7 @@ struct RunRecord {
 };
 constexpr int kInvalidProblem = 100;
 
-void encode(Writer& w, const RunRecord& r) {
+void encode(ByteWriter& w, const RunRecord& r) {
   w.i64(r.problem);
   w.i64(r.tier);
   w.i64(static_cast<int>(r.goal));
@@ -184,7 +99,7 @@ void encode(Writer& w, const RunRecord& r) {
   }
 }
 
-RunRecord decodeRun(Reader& in) {
+RunRecord decodeRun(ByteReader& in) {
   RunRecord r;
   r.problem = in.i64();
   r.tier = static_cast<int>(in.i64());
@@ -403,7 +318,7 @@ class PlanJob : public Job {
     std::map<std::string, std::string> digests;
     const auto digest = [&](const std::string& file) -> const std::string& {
       auto it = digests.find(file);
-      if (it == digests.end()) it = digests.emplace(file, digestOfFile(file)).first;
+      if (it == digests.end()) it = digests.emplace(file, fileDigest(file)).first;
       return it->second;
     };
     for (const PlanRobot& r : set_.robots) {
@@ -440,12 +355,13 @@ ChunkBytes PlanWorker::run(std::int64_t index) {
   const auto [begin, end] = job_.chunkRange(index);
   std::vector<RunRecord> records;
   for (std::int64_t p = begin; p < end; ++p) runProblem(p, records);
-  Writer w;
+  ChunkBytes bytes;
+  ByteWriter w(bytes);
   w.raw(kMagic, sizeof kMagic);
   w.i64(index);
   w.u64(records.size());
   for (const RunRecord& r : records) encode(w, r);
-  return w.take();
+  return bytes;
 }
 
 void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
@@ -584,8 +500,10 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
   std::vector<RunRecord> runs;
   for (std::int64_t c = 0; c < chunkCount(); ++c) {
     const ChunkBytes bytes = chunks(c);
-    Reader in(bytes, c);
-    if (!in.magic()) in.fail("not a result of a plan job");
+    ByteReader in(bytes, "chunk " + std::to_string(c), "the result does not decode: ");
+    if (std::memcmp(in.raw(sizeof kMagic), kMagic, sizeof kMagic) != 0) {
+      in.fail("not a result of a plan job");
+    }
     if (in.i64() != c) in.fail("the result of another chunk");
     const std::uint64_t n = in.u64();
     const auto [begin, end] = chunkRange(c);
@@ -597,7 +515,7 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
       }
       runs.push_back(std::move(r));
     }
-    if (!in.atEnd()) in.fail("bytes after its last run");
+    if (in.left() != 0) in.fail("bytes after its last run");
   }
 
   // OUT.paths/ holds this output's paths alone: the files of an earlier output are removed.

@@ -1,8 +1,6 @@
 // The reachability-map job: its spec checked and its inputs loaded once, the workers that solve
 // one x-row of voxels each, and the assembly of the map from the rows.
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "byte_codec.hpp"
 #include "cyclik/batch/reach_job.hpp"
 #include "cyclik/collision/allowed_collision_matrix.hpp"
 #include "cyclik/collision/collision.hpp"
@@ -32,30 +31,6 @@
 
 namespace cyclik::batch {
 namespace {
-
-/// splitmix64's finalizer (Steele, Lea, Flood 2014): a bijection of 64-bit words whose outputs
-/// for consecutive inputs are far apart, for seeds derived from (seed, index).
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// zlib's CRC-32 of the file's bytes and their count, as "crc32:XXXXXXXX:N".
-std::string fileDigest(const std::string& path) {
-  const std::string bytes = readTextFile(path);
-  uLong crc = crc32(0L, Z_NULL, 0);
-  size_t at = 0;
-  while (at < bytes.size()) {  // crc32() takes a uInt length
-    const size_t n = std::min<size_t>(bytes.size() - at, 1u << 30);
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), static_cast<uInt>(n));
-    at += n;
-  }
-  char text[32];
-  std::snprintf(text, sizeof text, "%08lx", static_cast<unsigned long>(crc));
-  return std::string("crc32:") + text + ":" + std::to_string(bytes.size());
-}
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("reach map: " + message);
@@ -154,63 +129,63 @@ class ReachWorker final : public ChunkWorker {
     if (chunk.has_reached) chunk.reached.assign(voxels * static_cast<size_t>(bytes_per_voxel), 0);
     const std::int64_t first = job_.firstRow(index);
     for (std::int64_t row = first; row < first + job_.chunkRows(index); ++row) {
-    const std::int64_t j = row % grid.size[1];
-    const std::int64_t k = row / grid.size[1];
-    // Warm starts run along the row only: the map does not depend on the rows per chunk.
-    std::fill(warm_valid_.begin(), warm_valid_.end(), 0);
-    for (std::int64_t i = 0; i < grid.size[0]; ++i) {
-      const auto v = static_cast<size_t>((row - first) * grid.size[0] + i);
-      if ((grid.centre(i, j, k) - bound.centre).norm() >
-          bound.tip_radius + spec.position_tolerance) {
-        chunk.rejected_by_voxel += poses;
-        continue;
-      }
-      const std::int64_t voxel = grid.index(i, j, k);
-      double sum = 0.0, max = 0.0;
-      int reached = 0;
-      for (int p = 0; p < poses; ++p) {
-        const Isometry3d X_BG = job_.goal(i, j, k, p);
-        if (!poseMayBeReachable(bound, X_BG, spec.position_tolerance,
-                                spec.orientation_tolerance)) {
-          ++chunk.rejected_by_pose;
+      const std::int64_t j = row % grid.size[1];
+      const std::int64_t k = row / grid.size[1];
+      // Warm starts run along the row only: the map does not depend on the rows per chunk.
+      std::fill(warm_valid_.begin(), warm_valid_.end(), 0);
+      for (std::int64_t i = 0; i < grid.size[0]; ++i) {
+        const auto v = static_cast<size_t>((row - first) * grid.size[0] + i);
+        if ((grid.centre(i, j, k) - bound.centre).norm() >
+            bound.tip_radius + spec.position_tolerance) {
+          chunk.rejected_by_voxel += poses;
           continue;
         }
-        ++chunk.solves;
-        const std::uint64_t seed = job_.poseSeed(voxel, p);
-        options_.rng_seed = seed;
-        const auto pi = static_cast<size_t>(p);
-        if (warm_valid_[pi]) {
-          q_start_ = warm_[pi];
-        } else {
-          Rng rng(mix(seed));
-          randomConfiguration(model_, rng, q_start_);
+        const std::int64_t voxel = grid.index(i, j, k);
+        double sum = 0.0, max = 0.0;
+        int reached = 0;
+        for (int p = 0; p < poses; ++p) {
+          const Isometry3d X_BG = job_.goal(i, j, k, p);
+          if (!poseMayBeReachable(bound, X_BG, spec.position_tolerance,
+                                  spec.orientation_tolerance)) {
+            ++chunk.rejected_by_pose;
+            continue;
+          }
+          ++chunk.solves;
+          const std::uint64_t seed = job_.poseSeed(voxel, p);
+          options_.rng_seed = seed;
+          const auto pi = static_cast<size_t>(p);
+          if (warm_valid_[pi]) {
+            q_start_ = warm_[pi];
+          } else {
+            Rng rng(mixSeed(seed));
+            randomConfiguration(model_, rng, q_start_);
+          }
+          const IkTarget target = IkTarget::pose(X_BG);
+          if (collision_) {
+            solveCollisionFree(*job_.collisionModel(), *collision_, workspace_, target, q_start_,
+                               options_, result_, scope_);
+          } else {
+            solveIk(model_, kinematics_, workspace_, target, q_start_, options_, result_);
+          }
+          chunk.ik_attempts += result_.attempts;
+          if (!result_.success()) continue;
+          ++reached;
+          warm_[pi] = result_.q;
+          warm_valid_[pi] = 1;
+          const double m = manipulability(result_.q);
+          sum += m;
+          max = std::max(max, m);
+          if (solutions != nullptr) solutions->push_back({voxel, p, result_.q, m});
+          if (chunk.has_reached) {
+            chunk.reached[v * static_cast<size_t>(bytes_per_voxel) + pi / 8] |=
+                static_cast<std::uint8_t>(1u << (p % 8));
+          }
         }
-        const IkTarget target = IkTarget::pose(X_BG);
-        if (collision_) {
-          solveCollisionFree(*job_.collisionModel(), *collision_, workspace_, target, q_start_,
-                             options_, result_, scope_);
-        } else {
-          solveIk(model_, kinematics_, workspace_, target, q_start_, options_, result_);
-        }
-        chunk.ik_attempts += result_.attempts;
-        if (!result_.success()) continue;
-        ++reached;
-        warm_[pi] = result_.q;
-        warm_valid_[pi] = 1;
-        const double m = manipulability(result_.q);
-        sum += m;
-        max = std::max(max, m);
-        if (solutions != nullptr) solutions->push_back({voxel, p, result_.q, m});
-        if (chunk.has_reached) {
-          chunk.reached[v * static_cast<size_t>(bytes_per_voxel) + pi / 8] |=
-              static_cast<std::uint8_t>(1u << (p % 8));
-        }
+        chunk.reached_poses += reached;
+        chunk.count[v] = static_cast<std::uint16_t>(reached);
+        chunk.manipulability_mean[v] = reached > 0 ? sum / reached : 0.0;
+        chunk.manipulability_max[v] = max;
       }
-      chunk.reached_poses += reached;
-      chunk.count[v] = static_cast<std::uint16_t>(reached);
-      chunk.manipulability_mean[v] = reached > 0 ? sum / reached : 0.0;
-      chunk.manipulability_max[v] = max;
-    }
     }
     return chunk;
   }
@@ -321,7 +296,7 @@ Isometry3d ReachJob::goal(std::int64_t i, std::int64_t j, std::int64_t k, int po
 std::uint64_t ReachJob::poseSeed(std::int64_t voxel, int pose) const {
   const auto global = static_cast<std::uint64_t>(voxel) * static_cast<std::uint64_t>(posesPerVoxel()) +
                       static_cast<std::uint64_t>(pose);
-  return mix(spec_.seed ^ mix(global));
+  return mixSeed(spec_.seed ^ mixSeed(global));
 }
 
 std::int64_t ReachJob::chunkCount() const {
