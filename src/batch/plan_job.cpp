@@ -224,8 +224,12 @@ class PlanJob : public Job {
       if (!r.srdf.empty()) {
         acm = loadSrdfAllowedCollisions(model, r.srdf);
       } else {
-        Rng rng(1);
-        acm = generateAllowedCollisionMatrix(model, rng, AcmGenerationOptions{});
+        // Sampled as PlanningSetup samples it (PlanningOptions' acm_samples, acm_rng_seed).
+        const PlanningOptions defaults;
+        Rng rng(defaults.acm_rng_seed);
+        AcmGenerationOptions generation;
+        generation.samples = defaults.acm_samples;
+        acm = generateAllowedCollisionMatrix(model, rng, generation);
       }
       loaded.model = std::make_shared<const CollisionModel>(model.withAllowedCollisions(acm));
       if (tiered) loaded.spheres = std::make_shared<const SphereModel>(*loaded.model);
