@@ -172,7 +172,7 @@ class ReachWorker final : public ChunkWorker {
           ++reached;
           warm_[pi] = result_.q;
           warm_valid_[pi] = 1;
-          const double m = manipulability(result_.q);
+          const double m = manipulability();
           sum += m;
           max = std::max(max, m);
           if (solutions != nullptr) solutions->push_back({voxel, p, result_.q, m});
@@ -191,10 +191,12 @@ class ReachWorker final : public ChunkWorker {
   }
 
  private:
-  double manipulability(const VectorXd& q) {
-    forwardKinematics(model_, kinematics_, q);
-    computeTipJacobian(model_, kinematics_);
-    const Matrix6d JJt = kinematics_.J * kinematics_.J.transpose();
+  /// Yoshikawa's measure at the solution just found: the solver left its forward kinematics
+  /// in the data it solved with.
+  double manipulability() {
+    KinematicData& at_solution = collision_ ? collision_->kinematics() : kinematics_;
+    computeTipJacobian(model_, at_solution);
+    const Matrix6d JJt = at_solution.J * at_solution.J.transpose();
     return std::sqrt(std::max(0.0, JJt.determinant()));
   }
 

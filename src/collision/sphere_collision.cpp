@@ -637,9 +637,10 @@ SphereMotionResult certifyMotion(const SphereModel& model, SphereData& data,
     ++result.states;
     place(model, d, d.kinematics, half);
     if (!spheresHit(model, d, options.scope)) continue;  // certified
-    // Contact of the inflated spheres: is the state itself in contact?
+    // Contact of the inflated spheres: is the state itself in contact? The same state, so the
+    // link poses and the nodes placed so far stay; only the inflation goes.
     ++result.states;
-    place(model, d, d.kinematics, 0.0);
+    d.scale = 0.0;
     const bool contact = spheresHit(model, d, options.scope);
     const bool too_small = max_bound * half < options.min_split || count + 2 > cap;
     if (!fallback) {

@@ -80,7 +80,8 @@ class IkWorkspace {
 /// Solves for the tip to reach `target` from `q_start` (the first attempt's start; later attempts
 /// start at random configurations drawn from options.rng_seed), never leaving the limits, with
 /// continuous joints normalized to [-pi, pi). Without success it returns the configuration of
-/// least error it found, with status kTimeLimit or kAttemptLimit. Deterministic for a given
+/// least error it found, with status kTimeLimit or kAttemptLimit. Either way `data` holds the
+/// forward kinematics of result.q (its errors are measured there). Deterministic for a given
 /// options.rng_seed when the attempt cap, not the clock, ends the solve.
 /// @throws std::invalid_argument for a q_start of the wrong size or not finite, a target
 /// validateTarget() refuses, non-positive tolerances or timeout (NaN included), no time limit
