@@ -74,9 +74,9 @@ struct Pipeline {
   std::function<void(PlanningOptions&)> apply;
 };
 const std::vector<Pipeline> kPipelines = {
-    // PlanningSetup's defaults: the sphere tier with FCL behind it, certified motions.
+    // The sphere tier with FCL behind it and certified motions (CollisionTier::kTiered).
     {"fast", [](PlanningOptions& o) { o.validity.tier = planners::CollisionTier::kTiered; }},
-    // The exact FCL mesh check alone and OMPL's discrete motion validator.
+    // PlanningSetup's default: the exact FCL mesh check alone, OMPL's discrete motion validator.
     {"fcl", [](PlanningOptions& o) { o.validity.tier = planners::CollisionTier::kMeshes; }},
 };
 

@@ -20,7 +20,6 @@ namespace {
 
 using Rgb = std::array<std::uint8_t, 3>;
 
-constexpr Rgb kBackground = {255, 255, 255};  // between panels
 constexpr Rgb kOutOfBound = {238, 238, 238};  // beyond the reach bound
 constexpr Rgb kNone = {190, 190, 190};        // inside it, no orientation reached
 constexpr Rgb kMarker = {220, 20, 20};        // the reach centre (first joint)
@@ -167,10 +166,7 @@ void writeReachSlicesPng(const ReachMap& map, const std::string& path,
                         gap + column * (nx * s + gap), gap + row * (ny * s + gap)});
     }
   }
-  Image image(width, height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) image.set(x, y, kBackground);
-  }
+  Image image(width, height);  // white between the panels
   for (const Panel& p : panels) drawPanel(map, p, s, image);
   writePng(image, path);
 }

@@ -98,9 +98,15 @@ TEST(Runner, AWorkerErrorEndsTheRunWithThatError) {
       EXPECT_NE(std::string(e.what()).find("chunk 11 fails on purpose"), std::string::npos)
           << e.what();
     }
-    // No output; the chunks computed stay in the store for a resume.
+    // No output; the chunks computed stay in the store for a resume (one thread takes the
+    // chunks in order: at most chunks 0 to 10 before chunk 11 fails).
     EXPECT_FALSE(fs::exists(dir.file("out" + std::to_string(n) + ".bin")));
-    EXPECT_TRUE(fs::exists(dir.file("out" + std::to_string(n) + ".bin.chunks/manifest")));
+    const ChunkStore kept = ChunkStore::resume(dir.file("out" + std::to_string(n) + ".bin.chunks"),
+                                               ToyJob(p), nullptr);
+    EXPECT_GT(kept.storedCount(), 0) << n << " threads";
+    if (n == 1) {
+      EXPECT_LE(kept.storedCount(), 11);
+    }
   }
 }
 

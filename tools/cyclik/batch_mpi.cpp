@@ -236,6 +236,9 @@ int coordinate(const MpiSession& mpi, const std::string& program, const batch::J
         } catch (const std::exception& e) {
           error.set("rank 0: " + std::string(e.what()));
           dispenser.stop();
+        } catch (...) {
+          error.set("rank 0: a worker thread failed (an exception that is no std::exception)");
+          dispenser.stop();
         }
       });
     }
@@ -360,6 +363,8 @@ int work(const batch::Job& job, const BatchRunOptions& options) {
         }
       } catch (const std::exception& e) {
         error.set(e.what());
+      } catch (...) {
+        error.set("a worker thread failed (an exception that is no std::exception)");
       }
     });
   }
