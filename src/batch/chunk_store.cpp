@@ -320,7 +320,9 @@ ChunkStore ChunkStore::resume(const std::string& directory, const Job& job,
   // Temporary files first (a killed run's), then the rest: foreign files are refused.
   std::vector<std::pair<std::int64_t, std::string>> chunk_files;
   bool has_manifest = false;
-  for (const fs::directory_entry& entry : fs::directory_iterator(directory)) {
+  fs::directory_iterator listing(directory, ec);
+  if (ec) throw Error(directory, {}, "cannot list the store: " + ec.message());
+  for (const fs::directory_entry& entry : listing) {
     const std::string name = entry.path().filename().string();
     if (name.compare(0, std::strlen(kTempPrefix), kTempPrefix) == 0) {
       fs::remove(entry.path(), ec);
