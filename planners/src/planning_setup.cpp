@@ -164,9 +164,9 @@ void PlanningSetup::checkConfiguration(const char* what,
                                 std::to_string(q.size()) + " values, the model " +
                                 std::to_string(kinematics.nq()));
   }
-  if (!q.allFinite() || !withinLimits(kinematics, q)) {
-    throw std::invalid_argument(std::string("PlanningSetup: ") + what +
-                                " is not finite or not inside the joint limits");
+  if (!withinLimits(kinematics, q)) {
+    VectorXd moved = q;
+    moveIntoLimits(kinematics, moved, std::string("PlanningSetup: ") + what, 0.0);
   }
   CollisionData data(*model_, world_);
   const std::vector<CollisionPair> pairs = collidingPairs(*model_, data, q, options_.validity.scope);
@@ -200,14 +200,20 @@ void PlanningSetup::build(const Eigen::Ref<const VectorXd>& start) {
                                 formatNumber(options_.planner_range) +
                                 " is not finite and >= 0");
   }
-  checkConfiguration("the start configuration", start);
   start_ = start;
+  adjustments_ = moveIntoLimits(model_->kinematics(), start_, "PlanningSetup: the start",
+                                options_.limit_tolerance);
+  checkConfiguration("the start configuration", start_);
   if (joint_goal_) {
     if (!(joint_goal_->tolerance > 0.0) || !std::isfinite(joint_goal_->tolerance)) {
       throw std::invalid_argument("PlanningSetup: the joint goal's tolerance = " +
                                   formatNumber(joint_goal_->tolerance) +
                                   " is not positive and finite");
     }
+    std::vector<LimitAdjustment> goal_moved = moveIntoLimits(
+        model_->kinematics(), joint_goal_->q, "PlanningSetup: the joint goal",
+        options_.limit_tolerance);
+    goal_adjustments_ = std::move(goal_moved);
     checkConfiguration("the joint goal configuration", joint_goal_->q);
   }
   space_ = std::make_shared<JointStateSpace>(model_->kinematics());

@@ -179,9 +179,10 @@ void place(const CollisionModel& model, CollisionDataImpl& d, const KinematicDat
     }
   }
   const auto& shapes = model.shapes();
-  // An anchored model (a chain through a common ancestor): the world frame W is not the base.
-  const bool anchored = model.anchored();
-  const Isometry3d X_WB = anchored ? worldFromBase(model, kd) : Isometry3d::Identity();
+  // The world frame W is not the base when the base stands elsewhere in the URDF's tree, or
+  // moves with q (an anchored model, a chain through a common ancestor).
+  const bool placed = !model.baseIsWorld();
+  const Isometry3d X_WB = placed ? worldFromBase(model, kd) : Isometry3d::Identity();
   for (size_t i = 0; i < shapes.size(); ++i) {
     const int l = shapes[i].link;
     Isometry3d X_BG;
@@ -192,7 +193,7 @@ void place(const CollisionModel& model, CollisionDataImpl& d, const KinematicDat
       const Isometry3d& X_MS = model.shapeInActuator(static_cast<int>(i));
       X_BG = a < 0 ? X_MS : kd.X_BM[static_cast<size_t>(a)] * X_MS;
     }
-    d.robot[i]->setPose(anchored ? X_WB * X_BG : X_BG);
+    d.robot[i]->setPose(placed ? X_WB * X_BG : X_BG);
   }
 }
 

@@ -205,9 +205,17 @@ CollisionModel buildCollisionModel(const KinematicModel& kinematics,
     throw Error(geometry.source, "link '" + geometry.anchor_link + "'",
                 "the anchor frame is not a frame of the kinematic model");
   }
+  if (!geometry.X_WB.matrix().allFinite()) {
+    throw Error(geometry.source, "link '" + kinematics.baseFrame() + "'",
+                "the base's placement in the world frame is not finite");
+  }
   model.anchor_frame_ = std::max(-1, geometry.anchor_frame);
   model.X_WN_ = geometry.X_WN;
-  model.world_link_ = model.anchor_frame_ >= 0 ? geometry.world_link : kinematics.baseFrame();
+  model.X_WB_ = model.anchor_frame_ >= 0 ? Isometry3d::Identity() : geometry.X_WB;
+  model.base_is_world_ =
+      model.anchor_frame_ < 0 && model.X_WB_.matrix() == Isometry3d::Identity().matrix();
+  model.world_link_ = geometry.world_link.empty() ? kinematics.baseFrame() : geometry.world_link;
+  model.excluded_links_ = geometry.excluded_links;
   internal::MeshCache meshes;
   std::map<std::string, int> index_of;  // links with geometry
   std::map<std::string, std::string> parent_of;
@@ -278,7 +286,7 @@ void checkKinematicData(const CollisionModel& model, const KinematicData& data) 
 
 Isometry3d worldFromBase(const CollisionModel& model, const KinematicData& kinematic_data) {
   checkKinematicData(model, kinematic_data);
-  if (!model.anchored()) return Isometry3d::Identity();
+  if (!model.anchored()) return model.X_WB();
   return model.X_WN() *
          framePlacement(model.kinematics(), kinematic_data, model.anchorFrame()).inverse();
 }
@@ -297,7 +305,7 @@ Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinem
                          int link) {
   checkKinematicData(model, kinematic_data);
   const Isometry3d X_BL = internal::linkInBase(model, kinematic_data, link);
-  return model.anchored() ? worldFromBase(model, kinematic_data) * X_BL : X_BL;
+  return model.baseIsWorld() ? X_BL : worldFromBase(model, kinematic_data) * X_BL;
 }
 
 Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,

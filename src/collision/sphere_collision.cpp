@@ -392,8 +392,8 @@ void place(const SphereModel& model, Impl& d, const KinematicData& kd, double sc
   kd.made_for.check(model.kinematics(), "KinematicData");
   const auto& y = model.layout();
   const CollisionModel& cm = model.collisionModel();
-  const bool anchored = cm.anchored();
-  const Isometry3d X_WB = anchored ? worldFromBase(cm, kd) : Isometry3d::Identity();
+  const bool placed = !cm.baseIsWorld();
+  const Isometry3d X_WB = placed ? worldFromBase(cm, kd) : Isometry3d::Identity();
   const size_t links = y.link_begin.size();
   d.scale = scale;
   d.theta = &kd.theta;
@@ -411,7 +411,7 @@ void place(const SphereModel& model, Impl& d, const KinematicData& kd, double sc
     } else {
       X_BC = kd.X_BM[static_cast<size_t>(y.link_actuator[l])];
     }
-    d.X_WC[l] = anchored ? X_WB * X_BC : X_BC;
+    d.X_WC[l] = placed ? X_WB * X_BC : X_BC;
   }
 }
 

@@ -1,5 +1,7 @@
 #include "cyclik/kinematics/kinematics.hpp"
 
+#include "cyclik/kinematics/format.hpp"
+
 #include "fast_transform.hpp"
 
 #include <cmath>
@@ -162,6 +164,45 @@ bool withinLimits(const KinematicModel& model, const Eigen::Ref<const VectorXd>&
     }
   }
   return true;
+}
+
+std::vector<LimitAdjustment> moveIntoLimits(const KinematicModel& model, Eigen::Ref<VectorXd> q,
+                                            const std::string& what, double tolerance) {
+  if (q.size() != model.nq()) {
+    throw std::invalid_argument(what + " has " + std::to_string(q.size()) + " values, the model " +
+                                std::to_string(model.nq()));
+  }
+  std::vector<LimitAdjustment> moved;
+  for (int i = 0; i < model.nq(); ++i) {
+    const std::string name = "variable '" + model.variable(i).name + "'";
+    if (std::isnan(q[i])) throw std::invalid_argument(what + ": " + name + " is NaN");
+    if (!std::isfinite(q[i])) {
+      throw std::invalid_argument(what + ": " + name + " is " + formatNumber(q[i]));
+    }
+    const double lower = model.lowerLimits()[i], upper = model.upperLimits()[i];
+    const bool below = q[i] < lower;
+    if (!below && !(q[i] > upper)) continue;
+    const double bound = below ? lower : upper;
+    const double excess = std::abs(q[i] - bound);
+    if (!(excess <= tolerance)) {
+      throw std::invalid_argument(what + ": " + name + " = " + formatNumber(q[i]) + " is " +
+                                  (below ? "below its lower" : "above its upper") + " limit " +
+                                  formatNumber(bound) + " by " + formatNumber(excess) +
+                                  " (values up to " + formatNumber(tolerance) +
+                                  " beyond a limit are moved onto it)");
+    }
+    moved.push_back({i, q[i], bound});
+    q[i] = bound;
+  }
+  return moved;
+}
+
+std::string describe(const KinematicModel& model, const LimitAdjustment& adjustment) {
+  const Variable& v = model.variable(adjustment.variable);
+  const bool upper = adjustment.bound == model.upperLimits()[adjustment.variable];
+  return "variable '" + v.name + "' " + formatNumber(adjustment.value) + " moved onto its " +
+         (upper ? "upper" : "lower") + " limit " + formatNumber(adjustment.bound) + " (" +
+         formatNumber(std::abs(adjustment.value - adjustment.bound)) + " beyond)";
 }
 
 }  // namespace cyclik

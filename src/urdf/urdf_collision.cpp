@@ -193,6 +193,8 @@ struct Loader {
 
   std::map<std::string, int> actuator_by_joint;
   std::map<std::string, int> frame_by_link;
+  mutable std::map<std::string, double> held;  // joints off the chain at their values
+  std::set<std::string> above_tip_;              // the links from the tip up to the root
 
   std::string elementName(const std::string& link, int index) const {
     return linkElement(link) + ", <" + kind + "> number " + std::to_string(index + 1);
@@ -430,6 +432,7 @@ struct Loader {
     } else {
       d.value = std::clamp(0.0, lower, upper);
     }
+    held[joint.name] = d.value;
     return d;
   }
 
@@ -457,10 +460,11 @@ struct Loader {
     return pose(joint.parent_to_joint_origin_transform, jointElement(joint.name));
   }
 
-  std::map<std::string, Isometry3d> world_pose;  // links above the anchor: X_WL
+  std::map<std::string, Isometry3d> world_pose;  // links standing still: X_WL
 
-  /// X_PC of a joint above the anchor of a chain through a common ancestor, at its value
-  /// (joint_values, or 0 moved into the limits); a joint there driven by the chain is refused.
+  /// X_PC of a joint that stands still (above the chain's base, or above the common ancestor of
+  /// a chain through one, or beside the path to it) at its value (joint_values, or 0 moved into
+  /// the limits); a joint there driven by the chain is refused.
   Isometry3d fixedJointTransform(const urdf::Joint& joint) const {
     const Isometry3d X_PJ = jointOrigin(joint);
     if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
@@ -469,10 +473,13 @@ struct Loader {
     }
     const BranchJoint b = branchJoint(joint, X_PJ);
     if (b.actuator >= 0) {
+      const bool reversed = model.frames().size() > 1 &&
+                            above_tip_.count(model.baseFrame()) == 0;
       throw Error(source, jointElement(joint.name),
-                  "the joint is above the chain's common ancestor but follows a chain joint "
-                  "through <mimic>",
-                  "joints above the common ancestor of a chain's base and tip stand still");
+                  std::string("the joint stands ") +
+                      (reversed ? "above the chain's common ancestor" : "above the chain's base") +
+                      " (or beside it) but follows a chain joint through <mimic>",
+                  "joints that do not lie below the chain's base stand still at their values");
     }
     return X_PJ * motionTransform(b.motion, b.value);
   }
@@ -489,7 +496,7 @@ struct Loader {
                  joint->type == urdf::Joint::PLANAR) {
         problem = "the joint does not move (it stands at its origin)";
       } else if (branch_joints.count(entry.first) == 0) {
-        problem = "the joint is not below the chain's base (or its common ancestor with the tip)";
+        problem = "the joint is not a joint of the robot's tree";
       } else if (joint->mimic) {
         problem = "the joint mimics " + inQuotes(joint->mimic->joint_name) + ": set that one";
       }
@@ -528,47 +535,62 @@ struct Loader {
       }
     }
 
+    std::set<std::string> excluded;
+    for (const std::string& name : options.excluded_links) {
+      if (!urdf.getLink(name)) {
+        throw Error(source, "UrdfGeometryOptions::excluded_links[" + inQuotes(name) + "]",
+                    "robot " + inQuotes(urdf.getName()) + " has no such link");
+      }
+      excluded.insert(name);
+    }
     RobotGeometry out;
     out.source = source;
     out.robot = urdf.getName();
     out.visual = options.visual;
     std::set<std::string> branch_joints;
-    // A chain through a common ancestor N (its base not above its tip): every link of the URDF,
-    // those above A (and off the path to A) rigidly attached to A at their joint values.
     const urdf::LinkConstSharedPtr base_link = urdf.getLink(model.baseFrame());
     const urdf::LinkConstSharedPtr tip_link = urdf.getLink(model.tipFrame());
-    std::set<std::string> above_tip;
+    std::set<std::string>& above_tip = above_tip_;
     for (urdf::LinkConstSharedPtr l = tip_link; l;) {
       above_tip.insert(l->name);
       l = l->parent_joint ? urdf.getLink(l->parent_joint->parent_link_name) : nullptr;
     }
-    urdf::LinkConstSharedPtr start = base_link;
+    // Every link of the URDF, from the root. Links above the base (or, for a chain through a
+    // common ancestor, above A) and beside the path to it stand still at their joint values:
+    // they are rigidly attached to the frame they are placed from, A or the base B.
     int anchor_frame = -1;
-    Isometry3d X_WN = Isometry3d::Identity();
+    int attach_frame = frame_by_link.at(base_link->name);
+    urdf::LinkConstSharedPtr attach = base_link;
     if (above_tip.count(base_link->name) == 0) {
-      urdf::LinkConstSharedPtr anchor = base_link;
-      while (above_tip.count(anchor->name) == 0) {
-        anchor = urdf.getLink(anchor->parent_joint->parent_link_name);
+      while (above_tip.count(attach->name) == 0) {
+        attach = urdf.getLink(attach->parent_joint->parent_link_name);
       }
-      anchor_frame = frame_by_link.at(anchor->name);
-      for (urdf::LinkConstSharedPtr l = anchor; l->parent_joint;) {
-        const urdf::Joint& joint = *l->parent_joint;
-        X_WN = fixedJointTransform(joint) * X_WN;
-        l = urdf.getLink(joint.parent_link_name);
-      }
-      start = urdf.getRoot();
+      anchor_frame = frame_by_link.at(attach->name);
+      attach_frame = anchor_frame;
       out.anchor_frame = anchor_frame;
-      out.anchor_link = anchor->name;
-      out.world_link = start->name;
-      out.X_WN = X_WN;
+      out.anchor_link = attach->name;
     }
-    // Breadth-first from the base (or the root): parents before children.
+    Isometry3d X_WA = Isometry3d::Identity();  // A (or B) in W at the joint values
+    for (urdf::LinkConstSharedPtr l = attach; l->parent_joint;) {
+      const urdf::Joint& joint = *l->parent_joint;
+      X_WA = fixedJointTransform(joint) * X_WA;
+      if (joint.type != urdf::Joint::FIXED) branch_joints.insert(joint.name);
+      l = urdf.getLink(joint.parent_link_name);
+    }
+    const urdf::LinkConstSharedPtr start = urdf.getRoot();
+    out.world_link = start->name;
+    if (anchor_frame >= 0) {
+      out.X_WN = X_WA;
+    } else {
+      out.X_WB = X_WA;
+    }
+    // Breadth-first from the root: parents before children.
     struct Item {
       urdf::LinkConstSharedPtr link;
       int parent;  // index into out.links
-      bool above;  // above the anchor: X_WL in X_ML until re-expressed in A
+      bool above;  // stands still: X_WL in X_ML until re-expressed in A (or B)
     };
-    std::deque<Item> queue{{start, -1, anchor_frame >= 0}};
+    std::deque<Item> queue{{start, -1, start != attach}};
     while (!queue.empty()) {
       const Item item = queue.front();
       queue.pop_front();
@@ -581,9 +603,9 @@ struct Loader {
         g.frame = frame->second;
         if (item.parent >= 0) g.parent_link = out.links[static_cast<size_t>(item.parent)].link;
       } else if (item.above) {
-        // A link above the anchor or beside the path to it: X_WL at the joint values.
+        // A link above A (or B) or beside the path to it: X_WL at the joint values.
         above = true;
-        g.frame = anchor_frame;
+        g.frame = attach_frame;
         if (item.parent >= 0) {
           const LinkGeometry& parent = out.links[static_cast<size_t>(item.parent)];
           g.parent_link = parent.link;
@@ -612,6 +634,10 @@ struct Loader {
       }
       const bool children_above = above;
       readGeometry(link, g);
+      if (excluded.count(link.name) > 0) {
+        if (!g.elements.empty()) out.excluded_links.push_back(link.name);
+        g.elements.clear();
+      }
       out.links.push_back(std::move(g));
       const int index = static_cast<int>(out.links.size()) - 1;
       std::vector<urdf::LinkSharedPtr> children = link.child_links;
@@ -623,11 +649,12 @@ struct Loader {
         queue.push_back({child, index, children_above});
       }
     }
-    // Links above the anchor: X_NL = X_WN^-1 X_WL.
+    // Links standing still: X_AL = X_WA^-1 X_WL.
     for (LinkGeometry& g : out.links) {
-      if (world_pose.count(g.link) > 0) g.X_ML = X_WN.inverse() * g.X_ML;
+      if (world_pose.count(g.link) > 0) g.X_ML = X_WA.inverse() * g.X_ML;
     }
     checkJointValues(branch_joints);
+    out.held_joints = held;
     return out;
   }
 };

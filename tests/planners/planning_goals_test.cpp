@@ -7,9 +7,11 @@
 #include <ompl/util/Console.h>
 
 #include <memory>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "cyclik/kinematics/format.hpp"
 #include "cyclik/planners/multi_goal_rrt_connect.hpp"
 #include "cyclik/planners/planning_setup.hpp"
 #include "demo_problem.hpp"
@@ -80,10 +82,22 @@ TEST_F(PlanningGoals, BadJointGoalsAreRefusedByName) {
   refused(JointGoal{VectorXd::Zero(5), 1e-6}, problem.world, "5 values");
   VectorXd outside = problem.start;
   outside[1] = 10.0;
-  refused(JointGoal{outside, 1e-6}, problem.world, "limits");
+  const std::string name = "variable '" + problem.kinematics.variable(1).name + "' = 10";
+  refused(JointGoal{outside, 1e-6}, problem.world, name + " is above its upper limit");
   VectorXd nan = problem.start;
   nan[0] = std::nan("");
-  refused(JointGoal{nan, 1e-6}, problem.world, "finite");
+  refused(JointGoal{nan, 1e-6}, problem.world,
+          "variable '" + problem.kinematics.variable(0).name + "' is NaN");
+  VectorXd infinite = problem.start;
+  infinite[2] = -std::numeric_limits<double>::infinity();
+  refused(JointGoal{infinite, 1e-6}, problem.world,
+          "variable '" + problem.kinematics.variable(2).name + "' is -inf");
+  // Beyond the tolerance by a hair: the limit and the excess are named.
+  VectorXd beyond = problem.start;
+  beyond[1] = problem.kinematics.upperLimits()[1] + 2 * kLimitTolerance;
+  refused(JointGoal{beyond, 1e-6}, problem.world,
+          "is above its upper limit " + formatNumber(problem.kinematics.upperLimits()[1]) +
+              " by 0.000199");
   refused(JointGoal{problem.start, 0.0}, problem.world, "tolerance");
   refused(JointGoal{problem.start, std::nan("")}, problem.world, "tolerance");
   // A block around the tool of the arm stretched out forward (away from the start): the pair
@@ -93,6 +107,27 @@ TEST_F(PlanningGoals, BadJointGoalsAreRefusedByName) {
   CollisionWorld world = problem.world;
   world.addBox("block", Vector3d(0.1, 0.1, 0.1), Isometry3d(Eigen::Translation3d(data.X_BE.translation())));
   refused(JointGoal{VectorXd::Zero(6), 1e-6}, world, "block");
+}
+
+// A start or goal a rounding beyond a limit (the MBM files write +-pi for +-3.14159) is moved
+// onto it and reported; the setup plans from there.
+TEST_F(PlanningGoals, ValuesARoundingBeyondALimitAreMovedOntoIt) {
+  const KinematicModel& km = problem.kinematics;
+  const int last = km.nq() - 1;  // the wrist's roll: no contact at either limit
+  VectorXd goal = problem.start;
+  goal[last] = km.lowerLimits()[last] - 2.6e-6;
+  VectorXd start = problem.start;
+  start[last] = km.upperLimits()[last] + 0.5 * kLimitTolerance;
+  PlanningSetup setup(problem.model, CollisionWorld(), JointGoal{goal, 1e-6}, start, options());
+  ASSERT_EQ(setup.startAdjustments().size(), 1u);
+  EXPECT_EQ(setup.startAdjustments()[0].variable, last);
+  EXPECT_EQ(setup.startAdjustments()[0].value, start[last]);
+  EXPECT_EQ(setup.start()[last], km.upperLimits()[last]);
+  ASSERT_EQ(setup.goalAdjustments().size(), 1u);
+  EXPECT_EQ(setup.goalAdjustments()[0].bound, km.lowerLimits()[last]);
+  EXPECT_EQ(setup.jointGoal()->q[last], km.lowerLimits()[last]);
+  EXPECT_NE(describe(km, setup.goalAdjustments()[0]).find("lower limit"), std::string::npos);
+  EXPECT_TRUE(withinLimits(km, setup.start()));
 }
 
 // Regression: a GoalState swapped in on the SimpleSetup was reported INVALID_GOAL ("no goal

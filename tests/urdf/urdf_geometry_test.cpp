@@ -198,12 +198,17 @@ TEST(UrdfGeometry, JointValuesSetTheBranches) {
   }
 }
 
-TEST(UrdfGeometry, LinksAboveTheBaseAreLeftOut) {
+// Links above the chain's base are in the geometry too, standing still: attached to the base
+// frame at their place, the base at X_WB in the root's frame W.
+TEST(UrdfGeometry, LinksAboveTheBaseStandStill) {
   const std::string xml = robot(R"(
   <link name="world"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
   <link name="l0"/><link name="l1"/><link name="tool"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
-  <joint name="a" type="fixed"><parent link="world"/><child link="l0"/></joint>
-  <joint name="b" type="fixed"><parent link="l0"/><child link="l1"/></joint>
+  <link name="side"><collision><geometry><sphere radius="0.2"/></geometry></collision></link>
+  <joint name="a" type="revolute"><parent link="world"/><child link="l0"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0.5"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <joint name="b" type="fixed"><parent link="l0"/><child link="l1"/><origin xyz="0.3 0 0"/></joint>
+  <joint name="s" type="fixed"><parent link="l0"/><child link="side"/><origin xyz="0 0.4 0"/></joint>
   <joint name="c" type="revolute"><parent link="l1"/><child link="tool"/><axis xyz="0 0 1"/>
     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 )");
@@ -211,10 +216,25 @@ TEST(UrdfGeometry, LinksAboveTheBaseAreLeftOut) {
   chain.base_link = "l1";
   chain.tip_link = "tool";
   const KinematicModel model = loadUrdfModelFromString(xml, chain, kSource);
-  const RobotGeometry g = loadUrdfGeometryFromString(xml, model, {}, kSource, kDataDir);
-  ASSERT_EQ(g.links.size(), 2u);
-  EXPECT_EQ(g.links[0].link, "l1");
-  EXPECT_EQ(g.links[1].link, "tool");
+  UrdfGeometryOptions options;
+  options.joint_values = {{"a", kPi / 2}};
+  const RobotGeometry g = loadUrdfGeometryFromString(xml, model, options, kSource, kDataDir);
+  ASSERT_EQ(g.links.size(), 5u);
+  EXPECT_EQ(g.links[0].link, "world");
+  EXPECT_EQ(g.world_link, "world");
+  EXPECT_EQ(g.anchor_frame, -1);
+  // B = l1 stands at Rz(a) T(0.3, 0, 0) above the root's T(0, 0, 0.5): (0, 0.3, 0.5).
+  EXPECT_TRUE(g.X_WB.translation().isApprox(Vector3d(0, 0.3, 0.5), 1e-12));
+  EXPECT_EQ(g.held_joints.at("a"), kPi / 2);
+  for (const LinkGeometry& link : g.links) {
+    if (link.link != "side" && link.link != "world") continue;
+    EXPECT_EQ(link.frame, 0) << link.link;  // attached to the base frame
+    EXPECT_TRUE(link.branch.empty()) << link.link;
+    const Vector3d p_W = (g.X_WB * link.X_ML).translation();
+    const Vector3d expected = link.link == "side" ? Vector3d(-0.4, 0, 0.5) : Vector3d::Zero();
+    EXPECT_TRUE(p_W.isApprox(expected, 1e-12) || (p_W - expected).norm() < 1e-12)
+        << link.link << ": " << p_W.transpose();
+  }
 }
 
 // ----------------------------------------------------------------------------------------------

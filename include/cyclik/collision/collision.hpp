@@ -48,8 +48,8 @@ struct DistanceResult {
   /// penetration depth is computed); infinity if there was no pair to look at.
   double distance = std::numeric_limits<double>::infinity();
   CollisionPair pair;  ///< the pair it was found between
-  /// The nearest points on the two bodies in the base frame (the world frame of an anchored
-  /// model; if asked for and distance > 0).
+  /// The nearest points on the two bodies in the model's world frame W (the URDF root; if asked
+  /// for and distance > 0).
   Vector3d p_B1 = Vector3d::Zero();
   Vector3d p_B2 = Vector3d::Zero();
 };

@@ -63,9 +63,10 @@ class CollisionModel {
   int linkIndex(const std::string& name) const;
   /// -1 if there is no link with geometry of that name.
   int findLink(const std::string& name) const;
-  /// True if `name` is a URDF link at or below the base (any link of an anchored model), with or
-  /// without geometry.
+  /// True if `name` is a link of the URDF (the whole tree), with or without geometry.
   bool isUrdfLink(const std::string& name) const;
+  /// Links with geometry that the caller left out (UrdfGeometryOptions::excluded_links).
+  const std::vector<std::string>& excludedLinks() const { return excluded_links_; }
 
   const std::vector<RobotShape>& shapes() const { return shapes_; }
   /// Number of distinct mesh files (file and scale) loaded; shapes share them.
@@ -80,14 +81,19 @@ class CollisionModel {
   /// matrix does not allow.
   const std::vector<std::pair<int, int>>& selfCheckPairs() const { return self_pairs_; }
 
+  /// The world frame W is the URDF root (worldLink()); obstacles and placements are in W.
   /// -1, or for a chain through a common ancestor (see RobotGeometry) the KinematicModel frame
-  /// of that ancestor N: the model is anchored, its world frame W is the URDF root (worldLink())
-  /// and not the chain's base B, which moves with q. Robot placements and obstacles are in W.
+  /// of that ancestor N: the model is anchored, the chain's base B moves with q.
   int anchorFrame() const { return anchor_frame_; }
   bool anchored() const { return anchor_frame_ >= 0; }
   /// The pose of A in W (identity when not anchored).
   const Isometry3d& X_WN() const { return X_WN_; }
-  /// The URDF link of W: the root for an anchored model, the chain's base otherwise.
+  /// The pose of the base B in W when not anchored: the joints from the root to B at their
+  /// values (identity when B is the root, and for an anchored model).
+  const Isometry3d& X_WB() const { return X_WB_; }
+  /// True if W and B are one frame for every q (not anchored, X_WB the identity).
+  bool baseIsWorld() const { return base_is_world_; }
+  /// The URDF link of W: the root (or the chain's base for a geometry built without one).
   const std::string& worldLink() const { return world_link_; }
 
   /// X_MS: shape i in the moving frame of KinematicModel actuator actuatorOf(i) (-1: the base
@@ -112,7 +118,10 @@ class CollisionModel {
   int num_meshes_ = 0;
   int anchor_frame_ = -1;
   Isometry3d X_WN_ = Isometry3d::Identity();
+  Isometry3d X_WB_ = Isometry3d::Identity();
+  bool base_is_world_ = true;
   std::string world_link_;
+  std::vector<std::string> excluded_links_;
   AllowedCollisionMatrix acm_;
   std::vector<std::pair<int, int>> self_pairs_;
 };
@@ -131,12 +140,12 @@ CollisionModel loadCollisionModel(const std::string& urdf_path, const KinematicM
                                   const UrdfGeometryOptions& options);
 
 /// X_WB: the chain's base frame B in the model's world frame W at the state of
-/// `kinematic_data`: X_WN * X_BN(q)^-1 for an anchored model, the identity otherwise (W = B).
+/// `kinematic_data`: X_WN * X_BN(q)^-1 for an anchored model, the constant X_WB() otherwise.
 /// @pre forwardKinematics(model.kinematics(), kinematic_data, q) was called.
 Isometry3d worldFromBase(const CollisionModel& model, const KinematicData& kinematic_data);
 
 /// X_WL of link `link` (an index into model.links()) at the state of `kinematic_data`, in the
-/// model's world frame W (the base frame B unless the model is anchored).
+/// model's world frame W.
 /// @pre forwardKinematics(model.kinematics(), kinematic_data, q) was called.
 Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
                          int link);

@@ -6,6 +6,7 @@
 /// their files resolved); and the shapes of obstacles. Eigen only: loadUrdfGeometry()
 /// (cyclik/urdf/urdf_collision.hpp) reads it from a URDF, scenes and code build it directly.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -78,13 +79,18 @@ struct LinkGeometry {
   std::vector<GeometryElement> elements;     ///< may be empty
 };
 
-/// The geometry of a robot: every link at or below the chain's base (links above the base are
-/// left out), parents before children.
+/// The geometry of the whole robot: every link of the URDF from its root W (the world frame),
+/// parents before children.
+///
+/// Links below the chain's base B move with q (on the chain, or through branch joints off it).
+/// Every other link (above the base, e.g. a mobile base under an arm's torso, or beside the path
+/// from the root to it, e.g. the other arm or the head) stands still at its joint values: it is
+/// rigidly attached to B (frame = the base frame, no branch joints), and B stands in W at X_WB,
+/// the forward kinematics of the joints from the root to B at their values.
 ///
 /// For a chain through a common ancestor (UrdfChain with the base not above the tip, e.g. from
 /// one arm's tool to the other's) the base moves with q, so the geometry is anchored instead:
-/// every link of the URDF is listed, from the root; `anchor_frame` is the model frame of the
-/// common ancestor N, and the world frame W is the URDF root, X_WN the pose of A in it (joints
+/// `anchor_frame` is the model frame of the common ancestor N, X_WN the pose of A in W (joints
 /// above A at their joint_values or 0). Links above A, or beside the path from the root to A,
 /// are rigidly attached to A (frame = anchor_frame, no branch joints). A link's pose in W is
 /// X_WN * X_BN(q)^-1 * X_BL(q).
@@ -95,8 +101,15 @@ struct RobotGeometry {
   std::vector<LinkGeometry> links;
   int anchor_frame = -1;    ///< model frame of the common ancestor N; -1: not anchored (W = B)
   std::string anchor_link;  ///< the URDF link A (anchored geometry only)
-  std::string world_link;   ///< the URDF root link W (anchored geometry only)
+  std::string world_link;   ///< the URDF root link W
   Isometry3d X_WN = Isometry3d::Identity();  ///< A in W (anchored geometry only)
+  Isometry3d X_WB = Isometry3d::Identity();  ///< the base B in W (geometry not anchored)
+  /// The joints off the chain that move and follow no chain joint (neither fixed nor mimic),
+  /// at the values they stand at (UrdfGeometryOptions::joint_values, or 0 moved into the limits).
+  std::map<std::string, double> held_joints;
+  /// Links with geometry left out on request (UrdfGeometryOptions::excluded_links): they are in
+  /// `links` without elements.
+  std::vector<std::string> excluded_links;
 };
 
 }  // namespace cyclik

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "cyclik/kinematics/kinematic_data.hpp"
 #include "cyclik/kinematics/kinematic_model.hpp"
 #include "cyclik/kinematics/types.hpp"
@@ -48,5 +51,30 @@ Vector6d poseError(const Isometry3d& X_BE, const Isometry3d& X_BG, double kappa 
 /// True if q is inside the limits of every bounded variable, within `tolerance`.
 bool withinLimits(const KinematicModel& model, const Eigen::Ref<const VectorXd>& q,
                   double tolerance = 0.0);
+
+/// How far a start or goal may lie outside a limit and still be moved onto it (rad or m):
+/// 1e-4, forty times the rounding of the MotionBenchMaker files (which write +-pi for limits of
+/// +-3.14159, 2.65e-6 beyond them). MoveIt moves starts up to 0.05 rad onto the bound
+/// (FixStartStateBounds); cyclik moves only what is rounding, and names anything further out.
+inline constexpr double kLimitTolerance = 1e-4;
+
+/// A value moved onto the limit it was beyond (by at most the tolerance).
+struct LimitAdjustment {
+  int variable = 0;    ///< index into KinematicModel::variables()
+  double value = 0.0;  ///< as given
+  double bound = 0.0;  ///< the limit it is now at
+};
+
+/// Moves every value of q that lies at most `tolerance` beyond a limit of its variable onto that
+/// limit, and returns what it moved (in variable order).
+/// @throws std::invalid_argument naming `what`, the variable and its value for a value that is
+/// NaN, infinite, or beyond a limit by more than `tolerance` (then also the limit and the
+/// excess), and for q of the wrong size.
+std::vector<LimitAdjustment> moveIntoLimits(const KinematicModel& model, Eigen::Ref<VectorXd> q,
+                                            const std::string& what,
+                                            double tolerance = kLimitTolerance);
+
+/// "variable 'j' 3.1415953 moved onto its upper limit 3.14159 (2.65e-06 beyond)".
+std::string describe(const KinematicModel& model, const LimitAdjustment& adjustment);
 
 }  // namespace cyclik

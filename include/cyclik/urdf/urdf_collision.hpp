@@ -1,9 +1,10 @@
 #pragma once
 
-/// Reads the geometry description (cyclik/kinematics/geometry.hpp) of a URDF robot: for every
-/// link at or below the chain's base, the frame of the KinematicModel it moves with, the joints
-/// off the chain between that frame and the link, and its `<collision>` (or `<visual>`)
-/// elements with mesh paths resolved. No urdfdom, FCL or assimp type appears here.
+/// Reads the geometry description (cyclik/kinematics/geometry.hpp) of a whole URDF robot: for
+/// every link, the frame of the KinematicModel it moves with (links that do not lie below the
+/// chain's base stand still, attached to the base), the joints off the chain between that frame
+/// and the link, and its `<collision>` (or `<visual>`) elements with mesh paths resolved. No
+/// urdfdom, FCL or assimp type appears here.
 
 #include <map>
 #include <string>
@@ -23,9 +24,13 @@ struct UrdfGeometryOptions {
   /// Read the `<visual>` elements instead of the `<collision>` elements.
   bool visual = false;
   /// Values (rad or m) of joints off the chain that no chain joint drives through `<mimic>`,
-  /// by joint name. A joint not listed stands at 0 moved into its limits (the Panda's fingers:
-  /// 0, closed). Mimic joints follow their leader.
+  /// by joint name: below the chain (fingers), above its base (a torso under an arm) or beside
+  /// it (the other arm, the head). A joint not listed stands at 0 moved into its limits (the
+  /// Panda's fingers: 0, closed). Mimic joints follow their leader.
   std::map<std::string, double> joint_values;
+  /// Links whose geometry is left out, by name (the only way a link with geometry leaves the
+  /// model; RobotGeometry::excluded_links lists those that had geometry, for the caller to say).
+  std::vector<std::string> excluded_links;
 };
 
 /// The geometry of the URDF file `path` for a model loaded from the same file (loadUrdfModel()
@@ -38,7 +43,7 @@ struct UrdfGeometryOptions {
 /// geometry urdfdom cannot read (an unsupported `<capsule>`, a `<mesh>` without filename);
 /// non-finite or non-positive sizes, radii, lengths or mesh scales; a mesh URI that cannot be
 /// resolved or resolves outside the allowed directories; an unknown joint or a value outside
-/// the limits in options.joint_values.
+/// the limits in options.joint_values; an unknown link in options.excluded_links.
 RobotGeometry loadUrdfGeometry(const std::string& path, const KinematicModel& model,
                                const UrdfGeometryOptions& options = {});
 

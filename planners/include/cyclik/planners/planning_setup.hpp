@@ -17,6 +17,7 @@
 #include "cyclik/collision/collision_model.hpp"
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/collision/sphere_model.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/planners/certified_motion_validator.hpp"
 #include "cyclik/planners/goal_sampler.hpp"
 #include "cyclik/planners/joint_state_space.hpp"
@@ -99,6 +100,10 @@ struct PlanningOptions {
   /// a later call with an error), so cyclik leaves that call to the program's start.
   /// The bounded simplification has its own seed (SimplifyOptions::rng_seed).
   std::optional<std::uint32_t> planner_rng_seed;
+  /// A start or joint goal at most this far (rad or m) beyond a joint limit is moved onto the
+  /// limit (startAdjustments(), goalAdjustments() say which); further out it is refused, naming
+  /// the variable, the value, the limit and the excess. See kLimitTolerance.
+  double limit_tolerance = kLimitTolerance;
 };
 
 /// What plan() did.
@@ -143,8 +148,9 @@ class PlanningSetup {
   /// (empty path: no obstacles), and sets up the space, the validity checker, the goal and the
   /// start.
   /// @throws cyclik::Error for files that cannot be loaded (as the loaders do).
-  /// @throws std::invalid_argument for a start of the wrong size, outside the limits or in
-  /// collision (naming the pairs), for an invalid goal (CartesianGoal::validate()), and for a
+  /// @throws std::invalid_argument for a start of the wrong size, not finite, outside the limits
+  /// by more than PlanningOptions::limit_tolerance (naming the variable, the value, the limit
+  /// and the excess) or in collision (naming the pairs), for an invalid goal (CartesianGoal::validate()), and for a
   /// simplify_time that is negative, NaN or infinite.
   PlanningSetup(const std::string& urdf_path, const std::string& scene_path,
                 const CartesianGoal& goal, const Eigen::Ref<const VectorXd>& start,
@@ -185,7 +191,11 @@ class PlanningSetup {
   const CartesianGoal& cartesianGoal() const { return cartesian_goal_; }
   /// The joint goal given to the constructor (empty for a Cartesian goal).
   const std::optional<JointGoal>& jointGoal() const { return joint_goal_; }
+  /// The start, moved into the limits where it was within PlanningOptions::limit_tolerance.
   const VectorXd& start() const { return start_; }
+  /// The start's and the joint goal's values that were moved onto a limit.
+  const std::vector<LimitAdjustment>& startAdjustments() const { return adjustments_; }
+  const std::vector<LimitAdjustment>& goalAdjustments() const { return goal_adjustments_; }
   /// The goal's statistics in this run (see PlanResult::goal).
   GoalSamplerStats goalStats() const;
   /// The goal states of this run: the ones the Cartesian sampler made, or the states of a
@@ -235,6 +245,7 @@ class PlanningSetup {
   CartesianGoal cartesian_goal_;
   std::optional<JointGoal> joint_goal_;
   VectorXd start_;
+  std::vector<LimitAdjustment> adjustments_, goal_adjustments_;
   std::shared_ptr<unsigned long> sampler_count_;  // samplers made in this run (seeded mode)
   bool new_run_ = true;  // no plan() since the construction or clear()
   std::shared_ptr<JointStateSpace> space_;
