@@ -10,6 +10,7 @@ cyclik_library(collision
   collision_world.cpp
   mesh_loader.cpp
   moveit_scene.cpp
+  robot_loader.cpp
   sphere_collision.cpp
   sphere_kernels.cpp
   sphere_model.cpp

@@ -180,6 +180,29 @@ void refuseUnsupported(const YAML::Node& root, const Context& context) {
   }
 }
 
+/// The pose in W of an object's `header.frame_id` (the identity for W itself).
+Isometry3d sceneFrame(const MoveItSceneOptions& options, const std::string& id,
+                      const YAML::Node& node, const Context& context) {
+  const auto& world = options.world_frames;
+  if (id.empty() || std::find(world.begin(), world.end(), id) != world.end()) {
+    return Isometry3d::Identity();
+  }
+  const auto fixed = options.fixed_frames.find(id);
+  if (fixed != options.fixed_frames.end()) return fixed->second;
+  const auto& moving = options.moving_frames;
+  if (std::find(moving.begin(), moving.end(), id) != moving.end()) {
+    yml::fail(context, node,
+              "the frame '" + id + "' is a link that moves with the planned joints: the object "
+              "would be attached to the robot",
+              "attached objects are not supported; give the object in a frame fixed in the world");
+  }
+  std::string known;
+  for (const std::string& f : world) known += (known.empty() ? "'" : ", '") + f + "'";
+  for (const auto& f : options.fixed_frames) known += (known.empty() ? "'" : ", '") + f.first + "'";
+  yml::fail(context, node, "the frame '" + id + "' is not a frame of the world",
+            "the frames here are the world frame and the links fixed in it: " + known);
+}
+
 void readObject(const YAML::Node& object, size_t index, const MoveItSceneOptions& options,
                 const Context& file_context, CollisionWorld& world) {
   Context context = file_context.at("world.collision_objects[" + std::to_string(index) + "]");
@@ -198,22 +221,19 @@ void readObject(const YAML::Node& object, size_t index, const MoveItSceneOptions
                 "a scene file is read as a whole: only ADD (0)");
     }
   }
+  Isometry3d X_WF = Isometry3d::Identity();  // the object's frame in W
   if (yml::has(object, "header") && yml::has(object["header"], "frame_id")) {
     const YAML::Node frame = object["header"]["frame_id"];
     const std::string id_frame = frame.IsNull() ? "" : yml::string(frame, "frame_id", context);
-    const auto& frames = options.base_frames;
-    if (!id_frame.empty() && std::find(frames.begin(), frames.end(), id_frame) == frames.end()) {
-      yml::fail(context, frame, "the frame '" + id_frame + "' is not the robot's base frame",
-                "poses are read in the base frame; add the frame to "
-                "MoveItSceneOptions::base_frames if it is the same");
-    }
+    X_WF = sceneFrame(options, id_frame, frame, context);
   }
   const YAML::Node planes = object["planes"];
   if (planes.IsDefined() && planes.IsSequence() && planes.size() > 0) {
     yml::fail(context, planes, "planes are not supported");
   }
   const Isometry3d X_BP =
-      yml::has(object, "pose") ? pose(object["pose"], "pose", context) : Isometry3d::Identity();
+      X_WF *
+      (yml::has(object, "pose") ? pose(object["pose"], "pose", context) : Isometry3d::Identity());
 
   std::vector<std::pair<ShapeDescription, Isometry3d>> shapes;
   const auto read = [&](const char* shapes_key, const char* poses_key, bool mesh) {

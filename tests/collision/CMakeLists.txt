@@ -7,6 +7,7 @@ cyclik_add_test(cyclik_collision_test
     mesh_test.cpp
     moveit_scene_test.cpp
     query_test.cpp
+    robot_loader_test.cpp
     robots_test.cpp
     scene_test.cpp
     sphere_check_test.cpp

@@ -9,7 +9,7 @@
 ///     world:
 ///       collision_objects:
 ///         - id: table
-///           header: {frame_id: world}              # optional: "" or one of base_frames
+///           header: {frame_id: world}              # optional: see MoveItSceneOptions
 ///           pose: {position: [...], orientation: [...]}   # optional (newer MoveIt)
 ///           operation: 0                           # optional: 0 / ADD only
 ///           primitives: [{type: box, dimensions: [x, y, z]}]
@@ -34,10 +34,12 @@
 ///   scene with meshes is refused.
 /// - Refused by name: `robot_state.attached_collision_objects` not empty, a `world.octomap`
 ///   with data, `planes` on an object, an `operation` other than ADD (REMOVE, APPEND, MOVE),
-///   a `header.frame_id` that is not a base frame.
+///   a `header.frame_id` that is neither a world frame nor a fixed frame (a frame that moves
+///   with the planned joints is named as such: the object would be an attached object).
 /// Errors (cyclik::Error) name the file, the object (`collision object 'id'`) and the YAML line
 /// and column.
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,8 +55,14 @@ class CollisionModel;
 struct MoveItSceneOptions {
   /// Where inline meshes are written as STL files (an existing directory); empty: refused.
   std::string mesh_dir;
-  /// Frame ids taken as the robot's base frame B (an empty frame_id is B too).
-  std::vector<std::string> base_frames = {"world"};
+  /// Frame ids that name the world frame W, in which the robot model places its links (an
+  /// empty frame_id is W too). loadRobot() gives the URDF root and the SRDF virtual joint's
+  /// parent frame (sceneOptionsFor() in cyclik/collision/robot_loader.hpp).
+  std::vector<std::string> world_frames = {"world"};
+  /// Other frames an object may be given in, with their pose X_WF: links that stand still in W.
+  std::map<std::string, Isometry3d> fixed_frames;
+  /// Links that move with the planned joints: an object in one of them is refused by name.
+  std::vector<std::string> moving_frames;
 };
 
 /// What a PlanningScene file holds that cyclik uses.

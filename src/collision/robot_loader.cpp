@@ -1,0 +1,150 @@
+#include "cyclik/collision/robot_loader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include "cyclik/collision/allowed_collision_matrix.hpp"
+#include "cyclik/kinematics/error.hpp"
+#include "cyclik/kinematics/joint.hpp"
+#include "cyclik/kinematics/random.hpp"
+#include "cyclik/urdf/urdf_collision.hpp"
+#include "cyclik/urdf/urdf_loader.hpp"
+
+namespace cyclik {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The package directories: the given ones, or the URDF's directory and its parent.
+std::vector<std::string> packageDirs(const RobotDescription& d) {
+  if (!d.package_dirs.empty()) return d.package_dirs;
+  std::error_code ec;
+  const fs::path dir = fs::absolute(d.urdf, ec).parent_path();
+  return {dir.string(), dir.parent_path().string()};
+}
+
+/// The pose in B of a link of the geometry at q = 0, for links that do not move with q.
+Isometry3d fixedPlacement(const KinematicModel& kinematics, const LinkGeometry& g) {
+  const Frame& frame = kinematics.frames().at(static_cast<size_t>(g.frame));
+  Isometry3d X = frame.X_MF;
+  for (const BranchJoint& b : g.branch) X = X * b.X_PJ * motionTransform(b.motion, b.value);
+  return X * g.X_ML;
+}
+
+/// True if the link stands still in W: rigidly attached to B (no actuator, no driven branch
+/// joint) in a model whose base does not move.
+bool standsStill(const KinematicModel& kinematics, const RobotGeometry& geometry,
+                 const LinkGeometry& g) {
+  if (geometry.anchor_frame >= 0) return false;
+  if (kinematics.frames().at(static_cast<size_t>(g.frame)).actuator >= 0) return false;
+  return std::none_of(g.branch.begin(), g.branch.end(),
+                      [](const BranchJoint& b) { return b.actuator >= 0; });
+}
+
+AllowedCollisionMatrix allowedCollisions(const RobotDescription& d, const CollisionModel& model,
+                                         std::vector<std::string>& warnings) {
+  AllowedCollisionMatrix acm = model.allowedCollisions();  // the adjacent pairs
+  bool given = false;
+  if (!d.srdf.empty()) {
+    acm = loadSrdfAllowedCollisions(model, d.srdf);
+    given = true;
+  }
+  if (!d.acm_file.empty()) {
+    const AllowedCollisionMatrix file = loadAllowedCollisionMatrix(d.acm_file, model);
+    for (int a = 0; a < file.size(); ++a) {
+      for (int b = a + 1; b < file.size(); ++b) {
+        if (file.allowed(a, b) && !acm.allowed(a, b)) acm.set(a, b, file.reason(a, b));
+      }
+    }
+    given = true;
+  }
+  if (!given && d.acm_samples > 0) {
+    Rng rng(d.acm_rng_seed);
+    AcmGenerationOptions generation;
+    generation.samples = d.acm_samples;
+    acm = generateAllowedCollisionMatrix(model, rng, generation);
+    warnings.push_back("no SRDF: the allowed-collision matrix is sampled from " +
+                       std::to_string(d.acm_samples) + " configurations (seed " +
+                       std::to_string(d.acm_rng_seed) + "); pairs never seen in contact there " +
+                       "are not checked");
+  }
+  return acm;
+}
+
+}  // namespace
+
+MoveItSceneOptions LoadedRobot::sceneOptions(const std::string& mesh_dir) const {
+  MoveItSceneOptions options;
+  options.mesh_dir = mesh_dir;
+  options.world_frames = {"world"};
+  if (world_frame != "world") options.world_frames.push_back(world_frame);
+  const std::string& root = model->worldLink();
+  if (root != world_frame && root != "world") options.world_frames.push_back(root);
+  for (const auto& link : fixed_links) {
+    if (link.first != root) options.fixed_frames.insert(link);
+  }
+  options.moving_frames = moving_links;
+  return options;
+}
+
+LoadedRobot loadRobot(const RobotDescription& d) {
+  if (d.urdf.empty()) throw std::invalid_argument("loadRobot: RobotDescription::urdf is empty");
+  LoadedRobot robot;
+  UrdfChain chain;
+  chain.base_link = d.base_link;
+  chain.tip_link = d.tip_link;
+  const KinematicModel kinematics = loadUrdfModel(d.urdf, chain);
+  UrdfGeometryOptions geometry_options;
+  geometry_options.package_dirs = packageDirs(d);
+  geometry_options.joint_values = d.joint_values;
+  geometry_options.excluded_links = d.excluded_links;
+  const RobotGeometry geometry = loadUrdfGeometry(d.urdf, kinematics, geometry_options);
+  const CollisionModel loaded = buildCollisionModel(kinematics, geometry);
+  robot.world_frame = loaded.worldLink();
+  robot.held_values = geometry.held_joints;
+  for (const LinkGeometry& g : geometry.links) {
+    if (standsStill(kinematics, geometry, g)) {
+      robot.fixed_links[g.link] = loaded.X_WB() * fixedPlacement(kinematics, g);
+    } else {
+      robot.moving_links.push_back(g.link);
+    }
+  }
+  if (!geometry.excluded_links.empty()) {
+    std::string names;
+    for (const std::string& l : geometry.excluded_links) names += (names.empty() ? "" : ", ") + l;
+    robot.warnings.push_back(std::to_string(geometry.excluded_links.size()) +
+                             " links left out of collision checking on request: " + names);
+  }
+  const AllowedCollisionMatrix acm = allowedCollisions(d, loaded, robot.warnings);
+  robot.model = std::make_shared<const CollisionModel>(loaded.withAllowedCollisions(acm));
+  return robot;
+}
+
+std::map<std::string, double> heldValuesOf(const LoadedRobot& robot,
+                                           const std::vector<std::string>& names,
+                                           const std::vector<double>& positions,
+                                           std::vector<std::string>* ignored) {
+  if (names.size() != positions.size()) {
+    throw std::invalid_argument("heldValuesOf: " + std::to_string(names.size()) + " names but " +
+                                std::to_string(positions.size()) + " positions");
+  }
+  const KinematicModel& km = robot.model->kinematics();
+  std::map<std::string, double> held;
+  for (size_t i = 0; i < names.size(); ++i) {
+    bool planned = false;
+    for (int v = 0; v < km.nq(); ++v) planned = planned || km.variable(v).name == names[i];
+    if (planned) continue;
+    if (robot.held_values.count(names[i]) > 0) {
+      held[names[i]] = positions[i];
+    } else if (ignored != nullptr) {
+      ignored->push_back(names[i]);
+    }
+  }
+  return held;
+}
+
+}  // namespace cyclik

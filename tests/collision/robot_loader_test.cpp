@@ -1,0 +1,144 @@
+// loadRobot(): the one way in from a robot's files. Stock files load unchanged (the Fetch's
+// package:// URIs without package directories), the links that stand still are frames a scene
+// may use, the links that move are refused as attached objects, a joint state holds the joints
+// that are not planned.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cyclik/collision/allowed_collision_matrix.hpp"
+#include "cyclik/collision/collision.hpp"
+#include "cyclik/collision/collision_data.hpp"
+#include "cyclik/collision/moveit_scene.hpp"
+#include "cyclik/collision/robot_loader.hpp"
+#include "cyclik/kinematics/kinematics.hpp"
+#include "support.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace cyclik {
+namespace {
+
+using test::errorOf;
+using test::kRobotsDir;
+using ::testing::HasSubstr;
+
+RobotDescription fetchArm() {
+  RobotDescription d;
+  d.urdf = kRobotsDir + "/mbm_fetch/fetch.urdf";
+  d.base_link = "torso_lift_link";
+  d.tip_link = "gripper_link";
+  d.acm_samples = 0;  // the adjacent pairs only
+  return d;
+}
+
+std::string messageOf(const std::function<void()>& f) {
+  const auto e = errorOf(f);
+  return e ? std::string(e->what()) : std::string();
+}
+
+TEST(RobotLoader, StockFetchLoadsWithItsPackageUrisAndStandingLinks) {
+  RobotDescription d = fetchArm();
+  d.joint_values = {{"torso_lift_joint", 0.3}};
+  const LoadedRobot robot = loadRobot(d);
+  EXPECT_EQ(robot.world_frame, "base_link");
+  EXPECT_EQ(robot.model->kinematics().nq(), 7);
+  EXPECT_EQ(robot.held_values.at("torso_lift_joint"), 0.3);
+  ASSERT_EQ(robot.fixed_links.count("base_link"), 1u);
+  EXPECT_TRUE(robot.fixed_links.at("base_link").isApprox(Isometry3d::Identity(), 1e-15));
+  ASSERT_EQ(robot.fixed_links.count("torso_lift_link"), 1u);
+  // The chain's base, where the held torso put it: X_WB of the collision model.
+  EXPECT_TRUE(robot.fixed_links.at("torso_lift_link").isApprox(robot.model->X_WB(), 1e-15));
+  const std::vector<std::string>& moving = robot.moving_links;
+  EXPECT_NE(std::find(moving.begin(), moving.end(), "gripper_link"), moving.end());
+  EXPECT_EQ(std::find(moving.begin(), moving.end(), "base_link"), moving.end());
+  // The torso moved the base 0.3 m up against the torso at 0.
+  RobotDescription low = fetchArm();
+  const LoadedRobot at_zero = loadRobot(low);
+  EXPECT_NEAR(robot.model->X_WB().translation().z() - at_zero.model->X_WB().translation().z(), 0.3,
+              1e-12);
+}
+
+TEST(RobotLoader, SceneFramesAreTheWorldAndTheLinksStandingInIt) {
+  const LoadedRobot robot = loadRobot(fetchArm());
+  const MoveItSceneOptions options = robot.sceneOptions();
+  const auto scene = [&](const std::string& frame) {
+    return "world:\n  collision_objects:\n    - id: box\n      header: {frame_id: " + frame +
+           "}\n      primitives: [{type: box, dimensions: [0.1, 0.1, 0.1]}]\n"
+           "      primitive_poses: [{position: [0.5, 0, 0], orientation: [0, 0, 0, 1]}]\n";
+  };
+  // In the world frame (by its names) and in a link that stands still.
+  for (const std::string frame : {"world", "base_link", "\"\""}) {
+    const CollisionWorld w = parseMoveItScene(scene(frame), options, "s.yaml").world;
+    EXPECT_TRUE(w.obstacle(0).X_BO.translation().isApprox(Vector3d(0.5, 0, 0), 1e-12)) << frame;
+  }
+  const CollisionWorld in_torso = parseMoveItScene(scene("torso_lift_link"), options, "s.yaml").world;
+  const Vector3d expected = robot.model->X_WB() * Vector3d(0.5, 0, 0);
+  EXPECT_TRUE(in_torso.obstacle(0).X_BO.translation().isApprox(expected, 1e-12));
+  // A link the arm moves: an attached object, refused by name.
+  const std::string attached =
+      messageOf([&] { parseMoveItScene(scene("gripper_link"), options, "s.yaml"); });
+  EXPECT_THAT(attached, HasSubstr("s.yaml"));
+  EXPECT_THAT(attached, HasSubstr("gripper_link"));
+  EXPECT_THAT(attached, HasSubstr("attached"));
+  const std::string unknown =
+      messageOf([&] { parseMoveItScene(scene("map"), options, "s.yaml"); });
+  EXPECT_THAT(unknown, HasSubstr("'map' is not a frame of the world"));
+  EXPECT_THAT(unknown, HasSubstr("torso_fixed_link"));
+}
+
+// A MoveIt start state names every joint: the arm's are the start, the torso is held, the
+// joints this URDF does not move (wheels, head, fingers) are listed as ignored.
+TEST(RobotLoader, AJointStateHoldsTheJointsThatAreNotPlanned) {
+  const LoadedRobot robot = loadRobot(fetchArm());
+  const std::vector<std::string> names = {"l_wheel_joint", "torso_lift_joint",
+                                          "shoulder_pan_joint", "head_pan_joint"};
+  std::vector<std::string> ignored;
+  const std::map<std::string, double> held =
+      heldValuesOf(robot, names, {0.0, 0.1, 1.32, 0.0}, &ignored);
+  EXPECT_EQ(held, (std::map<std::string, double>{{"torso_lift_joint", 0.1}}));
+  EXPECT_EQ(ignored, (std::vector<std::string>{"l_wheel_joint", "head_pan_joint"}));
+  EXPECT_THROW(heldValuesOf(robot, names, {0.0}), std::invalid_argument);
+}
+
+TEST(RobotLoader, ExcludedLinksAreSaidAndAMatrixFileAddsToTheAdjacentPairs) {
+  RobotDescription d = fetchArm();
+  d.excluded_links = {"base_link"};
+  const LoadedRobot robot = loadRobot(d);
+  ASSERT_EQ(robot.warnings.size(), 1u);
+  EXPECT_THAT(robot.warnings[0], HasSubstr("base_link"));
+  EXPECT_EQ(robot.model->findLink("base_link"), -1);
+
+  const LoadedRobot plain = loadRobot(fetchArm());
+  const AllowedCollisionMatrix& adjacent = plain.model->allowedCollisions();
+  const int adjacent_pairs = adjacent.count(AllowedReason::kAdjacent);
+  ASSERT_GT(adjacent_pairs, 0);
+  AllowedCollisionMatrix user(adjacent.links());
+  user.set("base_link", "gripper_link", AllowedReason::kUser);
+  const test::ScratchDir dir("robot_loader_acm");
+  const std::string file = (dir.path() / "acm.txt").string();
+  saveAllowedCollisionMatrix(user, plain.model->robotName(), file);
+  RobotDescription with_file = fetchArm();
+  with_file.acm_file = file;
+  const LoadedRobot added = loadRobot(with_file);
+  const AllowedCollisionMatrix& acm = added.model->allowedCollisions();
+  EXPECT_EQ(acm.count(AllowedReason::kAdjacent), adjacent_pairs);
+  EXPECT_TRUE(acm.allowed(acm.find("base_link"), acm.find("gripper_link")));
+}
+
+TEST(RobotLoader, BadDescriptionsAreNamed) {
+  RobotDescription d = fetchArm();
+  d.joint_values = {{"no_such_joint", 0.0}};
+  EXPECT_THAT(messageOf([&] { loadRobot(d); }), HasSubstr("no_such_joint"));
+  RobotDescription e = fetchArm();
+  e.excluded_links = {"no_such_link"};
+  EXPECT_THAT(messageOf([&] { loadRobot(e); }), HasSubstr("no_such_link"));
+  EXPECT_THROW(loadRobot(RobotDescription()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cyclik
