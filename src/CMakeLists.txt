@@ -33,8 +33,9 @@ target_include_directories(cyclik_kinematics PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cyclik_kinematics PUBLIC Eigen3::Eigen)
 
-# cyclik::urdf: URDF -> KinematicModel. urdfdom and TinyXML (read directly too) stay private.
-cyclik_library(urdf urdf/urdf_loader.cpp urdf/urdf_collision.cpp urdf/xml_depth.cpp)
+# cyclik::urdf: URDF -> KinematicModel, SRDF -> planning groups. urdfdom and TinyXML (read
+# directly too) stay private.
+cyclik_library(urdf urdf/urdf_loader.cpp urdf/urdf_collision.cpp urdf/xml_depth.cpp urdf/srdf.cpp)
 target_link_libraries(cyclik_urdf PUBLIC cyclik_kinematics
   PRIVATE urdfdom::urdfdom_model tinyxml::tinyxml)
 

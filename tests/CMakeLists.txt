@@ -27,6 +27,7 @@ cyclik_add_test(cyclik_no_allocation_test
   LIBRARIES cyclik::kinematics)
 cyclik_add_test(cyclik_urdf_test
   SOURCES urdf/urdf_loader_test.cpp urdf/urdf_ik_test.cpp urdf/urdf_geometry_test.cpp
+    urdf/srdf_test.cpp
   LIBRARIES cyclik::urdf console_bridge::console_bridge)
 
 # The public headers name no internal type and include neither FCL nor (outside the planners'

@@ -1,7 +1,8 @@
 #pragma once
 
-// What the URDF model and geometry loaders share (defined in urdf_loader.cpp): reading a document
-// into a checked urdfdom model, and the checks both apply to what they read from it.
+// What the URDF model and geometry loaders and the SRDF reader share (defined in urdf_loader.cpp):
+// reading a document into a checked urdfdom model, and the checks both apply to what they read
+// from it.
 
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -13,6 +14,14 @@
 #include "cyclik/kinematics/types.hpp"
 
 namespace cyclik::internal {
+
+/// Parses `xml` into `doc` after checkXmlDepth() (TinyXML could overflow the stack).
+/// @throws cyclik::Error naming `source` and the line and column of an XML syntax error, or
+/// "document" for an empty document.
+void parseXml(const std::string& xml, const std::string& source, TiXmlDocument& doc);
+
+/// "'a', 'b', 'c'" with at most `max_names` names ("'a', 'b', ... (12 in all)").
+std::string joinNames(const std::vector<std::string>& names, size_t max_names = 12);
 
 /// The urdfdom model of a URDF document, after every check of its text and its link tree: the
 /// nesting depth (checkXmlDepth), the XML syntax (TinyXML's line and column), urdfdom's rules

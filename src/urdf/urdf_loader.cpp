@@ -37,20 +37,10 @@ namespace {
 // Message helpers
 
 using internal::jointElement;
+using internal::joinNames;
 using internal::linkElement;
 
 std::string lineOf(const TiXmlNode& node) { return "line " + std::to_string(node.Row()); }
-
-/// "a, b, c" with at most `max_names` names ("a, b, ... (12 in all)").
-std::string joinNames(const std::vector<std::string>& names, size_t max_names = 12) {
-  std::string text;
-  for (size_t i = 0; i < names.size() && i < max_names; ++i) {
-    if (i > 0) text += ", ";
-    text += inQuotes(names[i]);
-  }
-  if (names.size() > max_names) text += ", ... (" + std::to_string(names.size()) + " in all)";
-  return text;
-}
 
 const char* jointTypeName(int type) {
   switch (type) {
@@ -752,10 +742,18 @@ void checkXmlLinkTree(const TiXmlDocument& doc, const std::string& source) {
 
 }  // namespace
 
-urdf::ModelInterfaceSharedPtr internal::parseUrdf(const std::string& xml, const std::string& source,
-                                                  TiXmlDocument& doc, std::string& messages) {
+std::string internal::joinNames(const std::vector<std::string>& names, size_t max_names) {
+  std::string text;
+  for (size_t i = 0; i < names.size() && i < max_names; ++i) {
+    if (i > 0) text += ", ";
+    text += inQuotes(names[i]);
+  }
+  if (names.size() > max_names) text += ", ... (" + std::to_string(names.size()) + " in all)";
+  return text;
+}
+
+void internal::parseXml(const std::string& xml, const std::string& source, TiXmlDocument& doc) {
   checkXmlDepth(xml, source);  // TinyXML could overflow the stack
-  // TinyXML first: urdfdom reports XML syntax errors without a position.
   doc.Parse(xml.c_str());
   if (doc.Error()) {
     std::string description = doc.ErrorDesc();
@@ -769,6 +767,11 @@ urdf::ModelInterfaceSharedPtr internal::parseUrdf(const std::string& xml, const 
         "line " + std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()),
         "XML syntax error: " + description);
   }
+}
+
+urdf::ModelInterfaceSharedPtr internal::parseUrdf(const std::string& xml, const std::string& source,
+                                                  TiXmlDocument& doc, std::string& messages) {
+  parseXml(xml, source, doc);  // TinyXML first: urdfdom reports XML syntax errors without a position
   checkXmlLinkTree(doc, source);  // before urdfdom, which leaks the link cycles it builds
   const urdf::ModelInterfaceSharedPtr urdf = UrdfdomLog::instance().parse(xml, messages);
   if (!urdf) diagnoseRejectedUrdf(doc, source, messages);
