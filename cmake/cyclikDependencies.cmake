@@ -24,15 +24,13 @@ if(CYCLIK_BUILD_COLLISION)
   endif()
   find_package(assimp REQUIRED)
   find_package(nlohmann_json 3.11 REQUIRED)
-  # MoveIt's files (moveit_scene.hpp): yaml-cpp 0.7 (target yaml-cpp, also used privately by
-  # cyclik::planners for MotionPlanRequest) and TinyXML-2 for SRDF, both private.
+  # MoveIt's files (moveit_scene.hpp): yaml-cpp 0.7 (target yaml-cpp, private, also used by
+  # cyclik::planners for MotionPlanRequest); the SRDF is read by cyclik::urdf (TinyXML 2.6).
   find_package(yaml-cpp 0.7 REQUIRED)
-  find_package(tinyxml2 REQUIRED)
   if(NOT TARGET fcl OR NOT TARGET assimp::assimp OR NOT TARGET nlohmann_json::nlohmann_json
-     OR NOT TARGET yaml-cpp OR NOT TARGET tinyxml2::tinyxml2)
-    message(FATAL_ERROR "FCL, assimp, nlohmann-json, yaml-cpp or TinyXML-2 was found without its "
-      "imported target (fcl, assimp::assimp, nlohmann_json::nlohmann_json, yaml-cpp, "
-      "tinyxml2::tinyxml2)")
+     OR NOT TARGET yaml-cpp)
+    message(FATAL_ERROR "FCL, assimp, nlohmann-json or yaml-cpp was found without its "
+      "imported target (fcl, assimp::assimp, nlohmann_json::nlohmann_json, yaml-cpp)")
   endif()
 endif()
 

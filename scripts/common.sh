@@ -7,7 +7,7 @@ CYCLIK_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 CYCLIK_BUILD_DIR=${CYCLIK_BUILD_DIR:-$CYCLIK_ROOT/build}
 CYCLIK_PACKAGES=(g++ cmake ninja-build pkg-config libeigen3-dev liburdfdom-dev libgtest-dev
                  libgmock-dev libbenchmark-dev liborocos-kdl-dev libfcl-dev libassimp-dev libompl-dev
-                 libtinyxml-dev libtinyxml2-dev libyaml-cpp-dev bzip2
+                 libtinyxml-dev libyaml-cpp-dev bzip2
                  nlohmann-json3-dev python3
                  python3-dev pybind11-dev python3-numpy python3-pytest chromium
                  libopenmpi-dev openmpi-bin libhdf5-dev libpng-dev zlib1g-dev)

@@ -1,7 +1,7 @@
 # cyclik::collision: FCL 0.7 on meshes read with assimp 5.2 (private), self collision with an
 # allowed-collision matrix, worlds and scene files (JSON by nlohmann-json, private, header-only),
-# distance queries, collision-free IK; MoveIt's PlanningScene YAML (yaml-cpp 0.7) and SRDF
-# (TinyXML-2), both private.
+# distance queries, collision-free IK; MoveIt's PlanningScene YAML (yaml-cpp 0.7, private) and
+# SRDF (read by cyclik::urdf).
 cyclik_library(collision
   allowed_collision_matrix.cpp
   collision.cpp
@@ -62,7 +62,7 @@ set_source_files_properties(sphere_kernels.cpp PROPERTIES
 # is private: loadCollisionModel() and scene mesh URIs (resolveResourceUri()) use it.
 target_link_libraries(cyclik_collision
   PUBLIC cyclik::kinematics fcl
-  PRIVATE cyclik::urdf assimp::assimp nlohmann_json::nlohmann_json yaml-cpp tinyxml2::tinyxml2)
+  PRIVATE cyclik::urdf assimp::assimp nlohmann_json::nlohmann_json yaml-cpp)
 # src/yaml: the YAML reading shared with cyclik::planners (header-only, private).
 target_include_directories(cyclik_collision PRIVATE ${PROJECT_SOURCE_DIR}/src/yaml)
 

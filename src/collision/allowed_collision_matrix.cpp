@@ -104,6 +104,19 @@ AllowedCollisionMatrix adjacentLinksMatrix(const CollisionModel& model) {
   return acm;
 }
 
+AllowedCollisionMatrix mergeAllowedCollisions(AllowedCollisionMatrix acm,
+                                              const AllowedCollisionMatrix& added) {
+  if (acm.links() != added.links()) {
+    throw std::invalid_argument("the allowed-collision matrices are over different links");
+  }
+  for (int a = 0; a < acm.size(); ++a) {
+    for (int b = a + 1; b < acm.size(); ++b) {
+      if (added.allowed(a, b) && !acm.allowed(a, b)) acm.set(a, b, added.reason(a, b));
+    }
+  }
+  return acm;
+}
+
 AllowedCollisionMatrix generateAllowedCollisionMatrix(const CollisionModel& model, Rng& rng,
                                                       const AcmGenerationOptions& options,
                                                       AcmGenerationReport* report) {

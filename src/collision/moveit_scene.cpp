@@ -1,7 +1,5 @@
 #include "cyclik/collision/moveit_scene.hpp"
 
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -15,6 +13,8 @@
 
 #include "cyclik/collision/collision_model.hpp"
 #include "cyclik/kinematics/error.hpp"
+#include "cyclik/kinematics/format.hpp"
+#include "cyclik/urdf/srdf.hpp"
 #include "yaml_reader.hpp"
 
 namespace cyclik {
@@ -351,71 +351,86 @@ AllowedCollisionMatrix allowCollisions(
 
 namespace {
 
-AllowedReason srdfReason(const char* reason) {
-  const std::string r = reason == nullptr ? "" : lower(reason);
+AllowedReason srdfReason(const std::string& reason) {
+  const std::string r = lower(reason);
   if (r == "adjacent") return AllowedReason::kAdjacent;
   if (r == "never") return AllowedReason::kNever;
   if (r == "always") return AllowedReason::kAlways;
   return AllowedReason::kUser;
 }
 
+std::string pairElement(const SrdfDisabledCollision& pair) {
+  return "<disable_collisions link1=\"" + pair.link1 + "\" link2=\"" + pair.link2 +
+         "\"> on line " + std::to_string(pair.line);
+}
+
 }  // namespace
 
 AllowedCollisionMatrix parseSrdfAllowedCollisions(
     const CollisionModel& model, const std::string& text, const std::string& source_name,
-    std::vector<std::pair<std::string, std::string>>* skipped) {
-  tinyxml2::XMLDocument document;
-  if (document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw Error(source_name, "line " + std::to_string(document.ErrorLineNum()),
-                std::string("not valid XML: ") + document.ErrorStr());
-  }
-  const tinyxml2::XMLElement* const robot = document.RootElement();
-  if (robot == nullptr || std::strcmp(robot->Name(), "robot") != 0) {
-    throw Error(source_name, robot == nullptr ? "" : robot->Name(),
-                "an SRDF's root element is <robot>");
-  }
-  const char* const robot_name = robot->Attribute("name");
-  if (robot_name != nullptr && !model.robotName().empty() && model.robotName() != robot_name) {
-    throw Error(source_name, "<robot> (line " + std::to_string(robot->GetLineNum()) + ")",
-                "the SRDF describes the robot '" + std::string(robot_name) + "', not '" +
+    std::vector<std::pair<std::string, std::string>>* skipped, std::vector<std::string>* warnings,
+    const SrdfCollisionOptions& options) {
+  const SrdfModel srdf = parseSrdf(text, source_name);
+  if (!model.robotName().empty() && model.robotName() != srdf.robot_name) {
+    throw Error(source_name, "<robot name=\"" + srdf.robot_name + "\">",
+                "the SRDF describes the robot '" + srdf.robot_name + "', not '" +
                     model.robotName() + "'");
   }
   AllowedCollisionMatrix acm = model.allowedCollisions();
-  for (const tinyxml2::XMLElement* e = robot->FirstChildElement("disable_collisions");
-       e != nullptr; e = e->NextSiblingElement("disable_collisions")) {
-    const std::string element = "<disable_collisions> (line " + std::to_string(e->GetLineNum()) + ")";
-    std::string links[2];
-    for (int k = 0; k < 2; ++k) {
-      const char* const attribute = k == 0 ? "link1" : "link2";
-      const char* const name = e->Attribute(attribute);
-      if (name == nullptr) {
-        throw Error(source_name, element, std::string("the attribute ") + attribute + " is missing");
+  std::vector<std::string> missing;  // links the model lacks, in the order first named
+  int missing_pairs = 0;
+  for (const SrdfDisabledCollision& pair : srdf.disable_collisions) {
+    bool known = true;
+    for (const std::string& link : {pair.link1, pair.link2}) {
+      if (model.isUrdfLink(link)) continue;
+      if (options.strict) {
+        throw Error(source_name, pairElement(pair),
+                    inQuotes(link) + " is not a link of the robot " + inQuotes(model.robotName()),
+                    "MoveIt skips such pairs with a warning, as cyclik does unless "
+                    "SrdfCollisionOptions::strict is set");
       }
-      if (!model.isUrdfLink(name)) {
-        throw Error(source_name, element,
-                    "'" + std::string(name) + "' is not a link of the robot '" +
-                        model.robotName() + "' (at or below its base)");
+      known = false;
+      if (std::find(missing.begin(), missing.end(), link) == missing.end()) {
+        missing.push_back(link);
       }
-      links[k] = name;
     }
-    if (links[0] == links[1]) {
-      throw Error(source_name, element, "the link '" + links[0] + "' is paired with itself");
-    }
-    const int a = acm.find(links[0]);
-    const int b = acm.find(links[1]);
-    if (a < 0 || b < 0) {  // a link without geometry
-      if (skipped != nullptr) skipped->emplace_back(links[0], links[1]);
+    if (!known) {
+      ++missing_pairs;
       continue;
     }
-    if (!acm.allowed(a, b)) acm.set(a, b, srdfReason(e->Attribute("reason")));
+    if (pair.link1 == pair.link2) {
+      throw Error(source_name, pairElement(pair),
+                  "the link " + inQuotes(pair.link1) + " is paired with itself");
+    }
+    const int a = acm.find(pair.link1);
+    const int b = acm.find(pair.link2);
+    if (a < 0 || b < 0) {  // a link without geometry
+      if (skipped != nullptr) skipped->emplace_back(pair.link1, pair.link2);
+      continue;
+    }
+    if (!acm.allowed(a, b)) acm.set(a, b, srdfReason(pair.reason));
+  }
+  if (warnings != nullptr) {
+    warnings->insert(warnings->end(), srdf.warnings.begin(), srdf.warnings.end());
+    if (missing_pairs > 0) {
+      std::sort(missing.begin(), missing.end());
+      std::string names;
+      for (const std::string& link : missing) names += (names.empty() ? "" : ", ") + link;
+      warnings->push_back(source_name + ": " + std::to_string(missing_pairs) + " of " +
+                          std::to_string(srdf.disable_collisions.size()) +
+                          " disable_collisions pairs name " + std::to_string(missing.size()) +
+                          (missing.size() == 1 ? " link" : " links") +
+                          " the URDF lacks, skipped: " + names);
+    }
   }
   return acm;
 }
 
 AllowedCollisionMatrix loadSrdfAllowedCollisions(
     const CollisionModel& model, const std::string& path,
-    std::vector<std::pair<std::string, std::string>>* skipped) {
-  return parseSrdfAllowedCollisions(model, readTextFile(path), path, skipped);
+    std::vector<std::pair<std::string, std::string>>* skipped, std::vector<std::string>* warnings,
+    const SrdfCollisionOptions& options) {
+  return parseSrdfAllowedCollisions(model, readTextFile(path), path, skipped, warnings, options);
 }
 
 }  // namespace cyclik

@@ -53,13 +53,12 @@ class SrdfReader {
     const TiXmlElement* const robot = doc.FirstChildElement();
     if (robot == nullptr) throw Error(source_, "document", "the document has no element");
     if (robot->ValueStr() != "robot") {
-      throw Error(source_, elementOf(*robot), "an SRDF's root element is <robot>, not <" +
-                                                  robot->ValueStr() + ">");
+      throw Error(source_, elementOf(*robot),
+                  "an SRDF's root element is <robot>, not <" + robot->ValueStr() + ">");
     }
     if (const TiXmlElement* second = robot->NextSiblingElement()) {
       throw Error(source_, elementOf(*second),
-                  "a second root element after <robot> (line " + std::to_string(robot->Row()) +
-                      ")",
+                  "a second root element after <robot> (line " + std::to_string(robot->Row()) + ")",
                   "an SRDF describes one robot: one <robot> element holds everything");
     }
     model_.source = source_;
@@ -107,9 +106,9 @@ class SrdfReader {
   std::string require(const TiXmlElement& e, const char* attribute) const {
     const char* const value = e.Attribute(attribute);
     if (value == nullptr) {
-      throw Error(source_, elementOf(e),
-                  "the attribute " + std::string(attribute) + " is missing from <" +
-                      e.ValueStr() + ">");
+      throw Error(
+          source_, elementOf(e),
+          "the attribute " + std::string(attribute) + " is missing from <" + e.ValueStr() + ">");
     }
     return value;
   }
@@ -367,10 +366,9 @@ class GroupResolver {
     if (result.variables.empty()) {
       throw Error(srdf_.source, groupElement(group->name, group->line),
                   "the group has no variables: " +
-                      (result.joints.empty()
-                           ? std::string("it holds no joint of the URDF")
-                           : "its joints " + joinNames(result.joints) +
-                                 " are fixed or <mimic> joints"),
+                      (result.joints.empty() ? std::string("it holds no joint of the URDF")
+                                             : "its joints " + joinNames(result.joints) +
+                                                   " are fixed or <mimic> joints"),
                   "a planning group needs at least one joint that moves on its own");
     }
     findChain(*group, result);
@@ -402,10 +400,10 @@ class GroupResolver {
     }
     open_.push_back(group.name);
     for (const SrdfChain& chain : group.chains) {
-      requireLink(group, chain.base_link, "the <chain> on line " + std::to_string(chain.line) +
-                                              ": its base_link");
-      requireLink(group, chain.tip_link, "the <chain> on line " + std::to_string(chain.line) +
-                                             ": its tip_link");
+      requireLink(group, chain.base_link,
+                  "the <chain> on line " + std::to_string(chain.line) + ": its base_link");
+      requireLink(group, chain.tip_link,
+                  "the <chain> on line " + std::to_string(chain.line) + ": its tip_link");
       addChain(chain, joints);
     }
     for (const std::string& joint : group.joints) {
@@ -474,7 +472,9 @@ class GroupResolver {
       result.tip_link = group.chains.front().tip_link;
       return;
     }
-    const auto child = [&](const std::string& joint) { return tree_.joint(joint)->child_link_name; };
+    const auto child = [&](const std::string& joint) {
+      return tree_.joint(joint)->child_link_name;
+    };
     const auto parent = [&](const std::string& joint) {
       return tree_.joint(joint)->parent_link_name;
     };
@@ -515,9 +515,8 @@ class GroupResolver {
       }
     }
     for (const SrdfEndEffector& e : srdf_.end_effectors) {
-      if (e.group != result.name &&
-          std::find(result.links.begin(), result.links.end(), e.parent_link) !=
-              result.links.end()) {
+      if (e.group != result.name && std::find(result.links.begin(), result.links.end(),
+                                              e.parent_link) != result.links.end()) {
         result.end_effector = e;
         return;
       }
@@ -540,8 +539,8 @@ SrdfWorldFrame worldFrameOf(const SrdfModel& srdf, const UrdfTree& tree) {
   const SrdfVirtualJoint& joint = srdf.virtual_joints.front();
   if (joint.child_link != tree.root()) {
     throw Error(srdf.source, elementAt("virtual_joint name=\"" + joint.name + "\"", joint.line),
-                "its child_link " + inQuotes(joint.child_link) +
-                    " is not the URDF's root link " + inQuotes(tree.root()),
+                "its child_link " + inQuotes(joint.child_link) + " is not the URDF's root link " +
+                    inQuotes(tree.root()),
                 "a virtual joint attaches the URDF's root link to the world frame");
   }
   world.frame = joint.parent_frame;

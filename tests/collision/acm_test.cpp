@@ -99,6 +99,28 @@ TEST(AllowedCollisionMatrix, DeterministicAndKeepsUserEntries) {
   EXPECT_THROW(generateAllowedCollisionMatrix(model, d, options), std::invalid_argument);
 }
 
+TEST(AllowedCollisionMatrix, AFilesPairsAddToTheAdjacentOnes) {
+  const CollisionModel model = acmArm();
+  const AllowedCollisionMatrix& adjacent = model.allowedCollisions();
+  ASSERT_GT(adjacent.count(), 0);
+  // A file listing one pair, not adjacent: read alone it drops the adjacent pairs.
+  const AllowedCollisionMatrix file =
+      parseAllowedCollisionMatrix("cyclik_acm 1\nallow base_link link_2 never\n", model);
+  EXPECT_EQ(file.count(), 1);
+  const AllowedCollisionMatrix merged = mergeAllowedCollisions(adjacent, file);
+  EXPECT_EQ(merged.count(), adjacent.count() + 1);
+  EXPECT_EQ(merged.count(AllowedReason::kAdjacent), adjacent.count());
+  EXPECT_EQ(merged.reason(merged.find("base_link"), merged.find("link_2")), AllowedReason::kNever);
+  // A pair both allow keeps the first matrix's reason.
+  AllowedCollisionMatrix again = file;
+  again.set("base_link", "link_1", AllowedReason::kUser);  // adjacent
+  EXPECT_EQ(mergeAllowedCollisions(merged, again).count(), merged.count());
+  EXPECT_EQ(mergeAllowedCollisions(merged, again).count(AllowedReason::kAdjacent),
+            adjacent.count());
+  EXPECT_THROW(mergeAllowedCollisions(merged, AllowedCollisionMatrix({"a", "b"})),
+               std::invalid_argument);
+}
+
 TEST(AllowedCollisionMatrix, FileRoundTrip) {
   const CollisionModel model = acmArm();
   Rng rng(7);

@@ -386,26 +386,98 @@ TEST(Srdf, BadInputIsRefusedNamingFileAndLine) {
   const auto error = [&](const std::string& text) {
     return errorOf([&] { parseSrdfAllowedCollisions(model, text, "bad.srdf"); });
   };
-  const auto unknown = error(srdf("\n  <disable_collisions link1=\"panda_link0\" link2=\"gripper\"/>\n"));
-  ASSERT_TRUE(unknown);
-  EXPECT_EQ(unknown->file(), "bad.srdf");
-  EXPECT_THAT(unknown->element(), HasSubstr("line 4"));
-  EXPECT_THAT(unknown->message(), HasSubstr("'gripper' is not a link"));
   const auto missing = error(srdf("  <disable_collisions link1=\"panda_link0\"/>\n"));
   ASSERT_TRUE(missing);
   EXPECT_THAT(missing->message(), HasSubstr("link2 is missing"));
   const auto self = error(srdf("  <disable_collisions link1=\"panda_hand\" link2=\"panda_hand\"/>\n"));
   ASSERT_TRUE(self);
   EXPECT_THAT(self->message(), HasSubstr("paired with itself"));
+  EXPECT_THAT(self->element(), HasSubstr("on line 3"));
   const auto robot = error(srdf("", "ur5"));
   ASSERT_TRUE(robot);
   EXPECT_THAT(robot->message(), HasSubstr("'ur5'"));
   const auto xml = error("<robot name=\"panda\">\n<disable_collisions\n");
   ASSERT_TRUE(xml);
-  EXPECT_THAT(xml->message(), HasSubstr("not valid XML"));
+  EXPECT_THAT(xml->message(), HasSubstr("XML syntax error"));
+  const auto no_link2 = error(srdf("\n  <disable_collisions link1=\"panda_link0\"/>\n"));
+  ASSERT_TRUE(no_link2);
+  EXPECT_EQ(no_link2->element(), "<disable_collisions> on line 4");
   const auto file = errorOf([&] { loadSrdfAllowedCollisions(model, "/nonexistent/x.srdf"); });
   ASSERT_TRUE(file);
   EXPECT_EQ(file->file(), "/nonexistent/x.srdf");
+}
+
+TEST(Srdf, PairsNamingLinksTheModelLacksAreSkippedWithOneWarning) {
+  const CollisionModel& model = mbmPanda().model;
+  const std::string text =
+      srdf("  <disable_collisions link1=\"panda_link0\" link2=\"gripper\"/>\n"
+           "  <disable_collisions link1=\"camera\" link2=\"gripper\" reason=\"Never\"/>\n"
+           "  <disable_collisions link1=\"panda_link0\" link2=\"panda_link5\"/>\n");
+  std::vector<std::string> warnings;
+  const AllowedCollisionMatrix acm =
+      parseSrdfAllowedCollisions(model, text, "x.srdf", nullptr, &warnings);
+  EXPECT_TRUE(acm.allowed(acm.find("panda_link0"), acm.find("panda_link5")));
+  EXPECT_EQ(acm.count(), model.allowedCollisions().count() + 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "x.srdf: 2 of 3 disable_collisions pairs name 2 links the URDF lacks, skipped: "
+            "camera, gripper");
+
+  // Strict: the first such pair is refused, naming its element and line.
+  SrdfCollisionOptions strict;
+  strict.strict = true;
+  const auto error =
+      errorOf([&] { parseSrdfAllowedCollisions(model, text, "x.srdf", nullptr, nullptr, strict); });
+  ASSERT_TRUE(error);
+  EXPECT_EQ(error->file(), "x.srdf");
+  EXPECT_EQ(error->element(),
+            "<disable_collisions link1=\"panda_link0\" link2=\"gripper\"> on line 3");
+  EXPECT_THAT(error->message(), HasSubstr("'gripper' is not a link of the robot 'panda'"));
+}
+
+/// The collision model of a stock MBM robot from its URDF root (every link at or below it).
+CollisionModel stockModel(const std::string& dir, const std::string& robot,
+                          const std::string& root, const std::string& tip) {
+  UrdfChain chain;
+  chain.base_link = root;
+  chain.tip_link = tip;
+  const std::string urdf = test::kRobotsDir + "/" + dir + "/" + robot + ".urdf";
+  UrdfGeometryOptions options;
+  options.package_dirs = {test::kRobotsDir + "/" + dir};
+  return loadCollisionModel(urdf, loadUrdfModel(urdf, chain), options);
+}
+
+TEST(Srdf, StockFetchAndBaxterLoadWithTheWarningMoveItGives) {
+  const CollisionModel fetch = stockModel("mbm_fetch", "fetch", "base_link", "gripper_link");
+  const std::string fetch_srdf = test::kRobotsDir + "/mbm_fetch/fetch.srdf";
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, std::string>> skipped;
+  const AllowedCollisionMatrix acm =
+      loadSrdfAllowedCollisions(fetch, fetch_srdf, &skipped, &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], fetch_srdf +
+                             ": 87 of 162 disable_collisions pairs name 7 links the URDF lacks, "
+                             "skipped: bellows_link2, estop_link, l_wheel_link, laser_link, "
+                             "r_wheel_link, torso_lift_link_collision_3, "
+                             "torso_link_link_collision_2");
+  EXPECT_GT(acm.count(), fetch.allowedCollisions().count());
+  EXPECT_TRUE(acm.allowed(acm.find("base_link"), acm.find("torso_lift_link")));
+  SrdfCollisionOptions strict;
+  strict.strict = true;
+  const auto error = errorOf(
+      [&] { loadSrdfAllowedCollisions(fetch, fetch_srdf, nullptr, nullptr, strict); });
+  ASSERT_TRUE(error);
+  EXPECT_EQ(error->file(), fetch_srdf);
+  EXPECT_THAT(error->element(), HasSubstr("<disable_collisions link1="));
+  EXPECT_THAT(error->element(), HasSubstr("on line "));
+
+  const CollisionModel baxter = stockModel("mbm_baxter", "baxter", "base", "left_gripper");
+  warnings.clear();
+  loadSrdfAllowedCollisions(baxter, test::kRobotsDir + "/mbm_baxter/baxter.srdf", nullptr,
+                            &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr(": 112 of 450 disable_collisions pairs name 8 links"));
+  EXPECT_THAT(warnings[0], HasSubstr("collision_head_link, left_hand_accelerometer"));
 }
 
 }  // namespace

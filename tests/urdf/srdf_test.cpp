@@ -14,9 +14,9 @@
 namespace cyclik {
 namespace {
 
+using test::errorOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
-using test::errorOf;
 
 const std::string kRobotsDir = CYCLIK_ROBOTS_DIR;
 const std::string kPanda = kRobotsDir + "/mbm_panda/panda";
@@ -263,8 +263,8 @@ TEST(Srdf, EndEffectorByParentGroupBeforeParentLink) {
   const std::string groups =
       "<group name=\"g\"><joint name=\"j1\"/><joint name=\"j2\"/></group>\n"
       "<group name=\"h\"><link name=\"tool\"/></group>\n";
-  const PlanningGroup by_link = resolve(
-      groups + "<end_effector name=\"e1\" parent_link=\"l2\" group=\"h\"/>\n");
+  const PlanningGroup by_link =
+      resolve(groups + "<end_effector name=\"e1\" parent_link=\"l2\" group=\"h\"/>\n");
   ASSERT_TRUE(by_link.end_effector);
   EXPECT_EQ(by_link.end_effector->name, "e1");
   const PlanningGroup by_group =
@@ -273,8 +273,8 @@ TEST(Srdf, EndEffectorByParentGroupBeforeParentLink) {
               "<end_effector name=\"e2\" parent_link=\"l1\" group=\"h\" parent_group=\"g\"/>\n");
   ASSERT_TRUE(by_group.end_effector);
   EXPECT_EQ(by_group.end_effector->name, "e2");
-  EXPECT_FALSE(resolve(groups + "<end_effector name=\"e\" parent_link=\"lc\" group=\"h\"/>\n")
-                   .end_effector);
+  EXPECT_FALSE(
+      resolve(groups + "<end_effector name=\"e\" parent_link=\"lc\" group=\"h\"/>\n").end_effector);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -294,7 +294,8 @@ Error errorNaming(const std::string& file, const std::function<void()>& f,
 
 /// The error parsing `text` (as bad.srdf) throws.
 Error parseError(const std::string& text) {
-  return errorNaming("bad.srdf", [&] { parseSrdf(text, "bad.srdf"); }, text);
+  return errorNaming(
+      "bad.srdf", [&] { parseSrdf(text, "bad.srdf"); }, text);
 }
 
 TEST(SrdfErrors, XmlSyntax) {
@@ -380,19 +381,20 @@ TEST(SrdfErrors, VirtualJointType) {
 
 /// The error resolving group `group` of `body` against the small tree throws.
 Error resolveError(const std::string& body, const std::string& group = "g") {
-  return errorNaming("tree.srdf", [&] { resolve(body, group); }, body);
+  return errorNaming(
+      "tree.srdf", [&] { resolve(body, group); }, body);
 }
 
 TEST(SrdfErrors, UnknownGroupListsTheGroups) {
-  const Error e = resolveError("<group name=\"arm\"><joint name=\"j1\"/></group>\n"
-                               "<group name=\"hand\"><joint name=\"j2\"/></group>\n",
-                               "amr");
+  const Error e = resolveError(
+      "<group name=\"arm\"><joint name=\"j1\"/></group>\n"
+      "<group name=\"hand\"><joint name=\"j2\"/></group>\n",
+      "amr");
   EXPECT_THAT(e.message(), HasSubstr("no group 'amr'"));
   EXPECT_THAT(e.hint(), HasSubstr("'arm', 'hand'"));
   // Stock files: the name of the file.
-  const std::optional<Error> stock = errorOf([] {
-    resolvePlanningGroup(loadSrdf(kFetch + ".srdf"), kFetch + ".urdf", "panda_arm");
-  });
+  const std::optional<Error> stock = errorOf(
+      [] { resolvePlanningGroup(loadSrdf(kFetch + ".srdf"), kFetch + ".urdf", "panda_arm"); });
   ASSERT_TRUE(stock);
   EXPECT_EQ(stock->file(), kFetch + ".srdf");
   EXPECT_THAT(stock->hint(), HasSubstr("'arm_with_torso'"));
@@ -408,13 +410,15 @@ TEST(SrdfErrors, MembersTheUrdfLacks) {
   const Error joint = resolveError("<group name=\"g\"><joint name=\"j9\"/></group>\n");
   EXPECT_THAT(joint.message(), HasSubstr("'j9' is not a joint of the URDF"));
   // Through a subgroup: the subgroup is named.
-  const Error sub = resolveError("<group name=\"s\"><joint name=\"j9\"/></group>\n"
-                                 "<group name=\"g\"><group name=\"s\"/></group>\n");
+  const Error sub = resolveError(
+      "<group name=\"s\"><joint name=\"j9\"/></group>\n"
+      "<group name=\"g\"><group name=\"s\"/></group>\n");
   EXPECT_EQ(sub.element(), "<group name=\"s\"> on line 3");
 }
 
 TEST(SrdfErrors, GroupWithoutVariables) {
-  const Error e = resolveError("<group name=\"g\"><joint name=\"j3\"/><link name=\"lm\"/></group>\n");
+  const Error e =
+      resolveError("<group name=\"g\"><joint name=\"j3\"/><link name=\"lm\"/></group>\n");
   EXPECT_EQ(e.element(), "<group name=\"g\"> on line 3");
   EXPECT_THAT(e.message(), HasSubstr("no variables"));
   EXPECT_THAT(e.message(), HasSubstr("'j3', 'jm'"));
@@ -423,8 +427,8 @@ TEST(SrdfErrors, GroupWithoutVariables) {
 }
 
 TEST(SrdfErrors, VirtualJointNotAtTheRoot) {
-  const SrdfModel model = srdf(
-      "<virtual_joint name=\"v\" type=\"fixed\" parent_frame=\"world\" child_link=\"l1\"/>\n");
+  const SrdfModel model =
+      srdf("<virtual_joint name=\"v\" type=\"fixed\" parent_frame=\"world\" child_link=\"l1\"/>\n");
   const std::optional<Error> e =
       errorOf([&] { srdfWorldFrameFromString(model, kTree, "tree.urdf"); });
   ASSERT_TRUE(e);
@@ -438,9 +442,9 @@ TEST(SrdfErrors, VirtualJointNotAtTheRoot) {
 }
 
 TEST(Srdf, WarningsForWhatMoveItIgnores) {
-  const SrdfModel model =
-      srdf("<group name=\"g\"><joint name=\"j1\"/><passive_joint name=\"j2\"/></group>\n"
-           "<group_state name=\"s\" group=\"arm\"><joint name=\"j1\" value=\"0\"/></group_state>\n");
+  const SrdfModel model = srdf(
+      "<group name=\"g\"><joint name=\"j1\"/><passive_joint name=\"j2\"/></group>\n"
+      "<group_state name=\"s\" group=\"arm\"><joint name=\"j1\" value=\"0\"/></group_state>\n");
   ASSERT_EQ(model.warnings.size(), 2u);
   EXPECT_THAT(model.warnings[0], HasSubstr("tree.srdf: <passive_joint> on line 3"));
   EXPECT_THAT(model.warnings[1], HasSubstr("its group 'arm' is not a group"));

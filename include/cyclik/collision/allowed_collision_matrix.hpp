@@ -111,6 +111,14 @@ AllowedCollisionMatrix generateAllowedCollisionMatrix(const CollisionModel& mode
 /// The adjacency part alone (what a loaded CollisionModel starts with).
 AllowedCollisionMatrix adjacentLinksMatrix(const CollisionModel& model);
 
+/// `acm` with the pairs `added` allows allowed too, for the reason `added` gives; a pair `acm`
+/// allows already keeps its reason. E.g. a model's matrix (its adjacent pairs) with a loaded
+/// file's pairs: mergeAllowedCollisions(model.allowedCollisions(), loadAllowedCollisionMatrix(
+/// path, model)).
+/// @throws std::invalid_argument if the two matrices are not over the same links.
+AllowedCollisionMatrix mergeAllowedCollisions(AllowedCollisionMatrix acm,
+                                              const AllowedCollisionMatrix& added);
+
 /// The matrix in the file format above; `robot` names the robot (empty: no robot line).
 /// @throws std::invalid_argument for link names with whitespace or '#'.
 std::string formatAllowedCollisionMatrix(const AllowedCollisionMatrix& acm,
@@ -120,7 +128,9 @@ std::string formatAllowedCollisionMatrix(const AllowedCollisionMatrix& acm,
 void saveAllowedCollisionMatrix(const AllowedCollisionMatrix& acm, const std::string& robot,
                                 const std::string& path);
 
-/// Reads a matrix for `model` (over its links()) from text in the file format.
+/// Reads a matrix for `model` (over its links()) from text in the file format: the file's pairs
+/// alone (the model's own matrix, e.g. its adjacent pairs, is not in it unless the file lists
+/// them; add to it with mergeAllowedCollisions()).
 /// @throws cyclik::Error(source_name, "line N", ...) for syntax errors, an unknown version,
 /// reason or link, a pair of a link with itself, or another robot's name.
 AllowedCollisionMatrix parseAllowedCollisionMatrix(const std::string& text,

@@ -2,7 +2,7 @@
 
 /// MoveIt's files: a `moveit_msgs/PlanningScene` as YAML (what MoveIt and MotionBenchMaker write)
 /// into a CollisionWorld, and the `disable_collisions` pairs of an SRDF into an
-/// AllowedCollisionMatrix.
+/// AllowedCollisionMatrix (the SRDF's groups: cyclik/urdf/srdf.hpp).
 ///
 /// PlanningScene YAML, what is read (every other key is ignored; keys in any order):
 ///
@@ -82,20 +82,36 @@ AllowedCollisionMatrix allowCollisions(
     AllowedCollisionMatrix acm, const std::vector<std::pair<std::string, std::string>>& pairs,
     std::vector<std::pair<std::string, std::string>>* skipped = nullptr);
 
+/// How loadSrdfAllowedCollisions() reads.
+struct SrdfCollisionOptions {
+  /// Refuse a pair that names a link the robot model lacks (isUrdfLink()) instead of skipping
+  /// it with a warning as MoveIt does.
+  bool strict = false;
+};
+
 /// The model's allowed-collision matrix with the SRDF's `<disable_collisions link1= link2=
 /// reason=>` pairs added: reason "Adjacent" as kAdjacent, "Never" as kNever, "Always" as
-/// kAlways, any other ("Default", "User", ...) as kUser. Other SRDF elements are ignored.
-/// A pair naming a URDF link without geometry has no effect; it is appended to `skipped` if
-/// given.
-/// @throws cyclik::Error naming the file and the line of the element for XML errors, a missing
-/// attribute, a link that is not a link of the robot, a link paired with itself, or a `<robot
-/// name=>` other than the model's robot.
+/// kAlways, any other ("Default", "User", ...) as kUser. The SRDF is read by parseSrdf()
+/// (cyclik/urdf/srdf.hpp), with its checks; its other elements are not used here.
+///
+/// - A pair naming a link that is not a link of the model (CollisionModel::isUrdfLink()) is
+///   skipped, as MoveIt skips it: one warning appended to `warnings` counts and names them all
+///   ("fetch.srdf: 87 of 162 disable_collisions pairs name 7 links the URDF lacks, skipped:
+///   bellows_link2, estop_link, ..."); with `options.strict` the first is refused.
+/// - A pair naming a URDF link without geometry has no effect; it is appended to `skipped`.
+/// - The SRDF reader's warnings (SrdfModel::warnings) are appended to `warnings` too.
+/// Nothing is printed: a caller that passes no `warnings` does not learn of skipped pairs.
+/// @throws cyclik::Error naming the file, the element and its line for what parseSrdf()
+/// refuses, a link paired with itself, a `<robot name=>` other than the model's robot, and (in
+/// strict mode) a pair naming a link the model lacks.
 AllowedCollisionMatrix loadSrdfAllowedCollisions(
     const CollisionModel& model, const std::string& path,
-    std::vector<std::pair<std::string, std::string>>* skipped = nullptr);
+    std::vector<std::pair<std::string, std::string>>* skipped = nullptr,
+    std::vector<std::string>* warnings = nullptr, const SrdfCollisionOptions& options = {});
 /// The same from text.
 AllowedCollisionMatrix parseSrdfAllowedCollisions(
     const CollisionModel& model, const std::string& text, const std::string& source_name,
-    std::vector<std::pair<std::string, std::string>>* skipped = nullptr);
+    std::vector<std::pair<std::string, std::string>>* skipped = nullptr,
+    std::vector<std::string>* warnings = nullptr, const SrdfCollisionOptions& options = {});
 
 }  // namespace cyclik

@@ -13,10 +13,10 @@
 ///       <group name="hand"> <link name="panda_hand"/> <joint name="panda_finger_joint1"/> </group>
 ///       <group name="arm_hand"> <group name="panda_arm"/> <group name="hand"/> </group>
 ///       <group_state name="ready" group="panda_arm"> <joint name="j1" value="0"/> </group_state>
-///       <end_effector name="hand" parent_link="panda_link8" group="hand" parent_group="panda_arm"/>
-///       <virtual_joint name="v" type="floating" parent_frame="world" child_link="panda_link0"/>
-///       <passive_joint name="panda_finger_joint2"/>
-///       <disable_collisions link1="panda_link0" link2="panda_link1" reason="Adjacent"/>
+///       <end_effector name="hand" parent_link="panda_link8" group="hand"
+///       parent_group="panda_arm"/> <virtual_joint name="v" type="floating" parent_frame="world"
+///       child_link="panda_link0"/> <passive_joint name="panda_finger_joint2"/> <disable_collisions
+///       link1="panda_link0" link2="panda_link1" reason="Adjacent"/>
 ///     </robot>
 ///
 /// Inside a `<group>` only `<chain>`, `<joint>`, `<link>` and `<group>` are read; any other
@@ -182,7 +182,7 @@ struct SrdfWorldFrame {
   /// The virtual joint's parent_frame ("world"), or the URDF root link if there is no virtual
   /// joint (MoveIt's model frame then).
   std::string frame;
-  std::string root_link;     ///< the URDF's root link (the virtual joint's child)
+  std::string root_link;      ///< the URDF's root link (the virtual joint's child)
   std::string virtual_joint;  ///< its name; empty if the SRDF has none
   /// Its type: "fixed", "floating" or "planar"; empty if none. A floating or planar virtual
   /// joint is taken at the identity (MoveIt's default state): the root link is at the frame.
