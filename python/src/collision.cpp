@@ -88,10 +88,13 @@ void bindModel(py::module_& m) {
       .def(
           "with_allowed_collisions_file",
           [](const CollisionModel& c, const std::string& path) {
+            const AllowedCollisionMatrix file = loadAllowedCollisionMatrix(path, c);
             return std::make_shared<CollisionModel>(
-                c.withAllowedCollisions(loadAllowedCollisionMatrix(path, c)));
+                c.withAllowedCollisions(mergeAllowedCollisions(c.allowedCollisions(), file)));
           },
-          py::arg("path"), "A copy with the allowed-collision matrix read from a file.",
+          py::arg("path"),
+          "A copy whose allowed-collision matrix is this one's (a loaded model's: its adjacent "
+          "pairs) with the pairs of a matrix file added.",
           py::call_guard<py::gil_scoped_release>())
       .def("__repr__", [](const CollisionModel& c) {
         return "<cyclik.CollisionModel '" + c.robotName() + "', " +

@@ -47,6 +47,21 @@ def test_collision_answers(kr16, robot):
     assert cyclik.minimum_self_distance(robot, free, START).distance > 0
 
 
+def test_allowed_collisions_file_adds_to_the_adjacent_pairs(kr16, tmp_path):
+    loaded = cyclik.load_collision_model(ROBOTS["kr16"][0], kr16)
+    adjacent = loaded.num_allowed_pairs
+    assert adjacent == len(loaded.link_names) - 1  # a serial arm: one pair per joint
+    first, last = loaded.link_names[0], loaded.link_names[-1]
+    path = tmp_path / "one.acm"
+    path.write_text(f"cyclik_acm 1\nallow {first} {last} user\n")
+    added = loaded.with_allowed_collisions_file(str(path))
+    assert added.num_allowed_pairs == adjacent + 1
+    # The file's pair again, and an adjacent one it lists: nothing new.
+    path.write_text(f"cyclik_acm 1\nallow {first} {last} never\n"
+                    f"allow {first} {loaded.link_names[1]} adjacent\n")
+    assert added.with_allowed_collisions_file(str(path)).num_allowed_pairs == adjacent + 1
+
+
 def test_scene_file_and_collision_free_ik(kr16, robot, tmp_path):
     world = cyclik.load_scene(os.path.join(DEMO_DATA, "kr16_bin_scene.json"))
     assert len(world) >= 2 and world.find("post") >= 0
