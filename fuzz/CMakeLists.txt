@@ -2,7 +2,7 @@
 # target is a libFuzzer program, and in every test build ctest runs each file of the seed
 # corpus (fuzz/corpus/<target>) and of the regression inputs (fuzz/regressions/<target>)
 # through the same entry point: success or cyclik::Error, no crash, no hang.
-set(_cyclik_fuzz_targets urdf_model urdf_geometry scene mesh)
+set(_cyclik_fuzz_targets urdf_model urdf_geometry scene mesh srdf)
 
 add_library(cyclik_fuzz_entry_points STATIC entry_points.cpp)
 target_link_libraries(cyclik_fuzz_entry_points PUBLIC cyclik::collision cyclik::urdf PRIVATE cyclik_warnings)

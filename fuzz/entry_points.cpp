@@ -5,6 +5,7 @@
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/collision/mesh_loader.hpp"
 #include "cyclik/kinematics/error.hpp"
+#include "cyclik/urdf/srdf.hpp"
 #include "cyclik/urdf/urdf_collision.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 #include "support/scratch_dir.hpp"
@@ -75,11 +76,47 @@ void mesh(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void srdf(const std::uint8_t* data, std::size_t size) {
+  // base -torso- torso -{l,r}_j1- {l,r}_upper -{l,r}_j2- {l,r}_hand -{l,r}_finger (mimic)-
+  // {l,r}_finger_link -{l,r}_tip (fixed)- {l,r}_tip_link; torso -head- head.
+  static const std::string kUrdf = [] {
+    const auto joint = [](const std::string& name, const std::string& type,
+                          const std::string& parent, const std::string& child,
+                          const std::string& extra = "") {
+      return "<link name=\"" + child + "\"/><joint name=\"" + name + "\" type=\"" + type +
+             "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+             "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+             "velocity=\"1\"/>" +
+             extra + "</joint>";
+    };
+    std::string xml = "<robot name=\"fuzz\"><link name=\"base\"/>" +
+                      joint("torso", "prismatic", "base", "torso") +
+                      joint("head", "revolute", "torso", "head");
+    for (const std::string side : {"l", "r"}) {
+      xml += joint(side + "_j1", "revolute", "torso", side + "_upper") +
+             joint(side + "_j2", "continuous", side + "_upper", side + "_hand") +
+             joint(side + "_finger", "prismatic", side + "_hand", side + "_finger_link",
+                   "<mimic joint=\"" + side + "_j2\"/>") +
+             joint(side + "_tip", "fixed", side + "_finger_link", side + "_tip_link");
+    }
+    return xml + "</robot>";
+  }();
+  expectErrorOrSuccess([&] {
+    const SrdfModel model = parseSrdf(text(data, size), "fuzz.srdf");
+    expectErrorOrSuccess([&] { srdfWorldFrameFromString(model, kUrdf, "fuzz.urdf"); });
+    for (const SrdfGroup& group : model.groups) {
+      expectErrorOrSuccess(
+          [&] { resolvePlanningGroupFromString(model, kUrdf, group.name, "fuzz.urdf"); });
+    }
+  });
+}
+
 EntryPoint entryPoint(const std::string& target) {
   if (target == "urdf_model") return urdfModel;
   if (target == "urdf_geometry") return urdfGeometry;
   if (target == "scene") return scene;
   if (target == "mesh") return mesh;
+  if (target == "srdf") return srdf;
   return nullptr;
 }
 

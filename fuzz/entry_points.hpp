@@ -30,7 +30,11 @@ void scene(const std::uint8_t* data, std::size_t size);
 /// URDF or a scene could give them).
 void mesh(const std::uint8_t* data, std::size_t size);
 
-/// The entry point of a target by its name (urdf_model, urdf_geometry, scene, mesh), or
+/// parseSrdf(), then its world frame and every group it defines resolved against a small fixed
+/// URDF (a torso, two arms with a mimic finger each, a head: entry_points.cpp).
+void srdf(const std::uint8_t* data, std::size_t size);
+
+/// The entry point of a target by its name (urdf_model, urdf_geometry, scene, mesh, srdf), or
 /// nullptr.
 EntryPoint entryPoint(const std::string& target);
 
