@@ -10,6 +10,9 @@
 #include "cyclik/kinematics/error.hpp"
 #include "cyclik/kinematics/joint.hpp"
 #include "cyclik/kinematics/random.hpp"
+#include "cyclik/collision/moveit_scene.hpp"
+#include "cyclik/kinematics/format.hpp"
+#include "cyclik/urdf/srdf.hpp"
 #include "cyclik/urdf/urdf_collision.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 
@@ -50,16 +53,13 @@ AllowedCollisionMatrix allowedCollisions(const RobotDescription& d, const Collis
   AllowedCollisionMatrix acm = model.allowedCollisions();  // the adjacent pairs
   bool given = false;
   if (!d.srdf.empty()) {
-    acm = loadSrdfAllowedCollisions(model, d.srdf);
+    SrdfCollisionOptions options;
+    options.strict = d.strict_srdf;
+    acm = loadSrdfAllowedCollisions(model, d.srdf, nullptr, &warnings, options);
     given = true;
   }
   if (!d.acm_file.empty()) {
-    const AllowedCollisionMatrix file = loadAllowedCollisionMatrix(d.acm_file, model);
-    for (int a = 0; a < file.size(); ++a) {
-      for (int b = a + 1; b < file.size(); ++b) {
-        if (file.allowed(a, b) && !acm.allowed(a, b)) acm.set(a, b, file.reason(a, b));
-      }
-    }
+    acm = mergeAllowedCollisions(acm, loadAllowedCollisionMatrix(d.acm_file, model));
     given = true;
   }
   if (!given && d.acm_samples > 0) {
@@ -73,6 +73,31 @@ AllowedCollisionMatrix allowedCollisions(const RobotDescription& d, const Collis
                        "are not checked");
   }
   return acm;
+}
+
+/// The chain from the group's base to its tip moves the group's variables and no others.
+void checkGroupChain(const RobotDescription& d, const KinematicModel& kinematics,
+                     const std::vector<std::string>& variables) {
+  std::vector<std::string> chain;
+  for (int i = 0; i < kinematics.nq(); ++i) chain.push_back(kinematics.variable(i).name);
+  if (chain == variables) return;
+  std::string extra, missing;
+  for (const std::string& v : chain) {
+    if (std::find(variables.begin(), variables.end(), v) == variables.end()) {
+      extra += (extra.empty() ? "" : ", ") + v;
+    }
+  }
+  for (const std::string& v : variables) {
+    if (std::find(chain.begin(), chain.end(), v) == chain.end()) {
+      missing += (missing.empty() ? "" : ", ") + v;
+    }
+  }
+  throw Error(d.srdf, "group " + inQuotes(d.group),
+              "the chain " + inQuotes(kinematics.baseFrame()) + " -> " +
+                  inQuotes(kinematics.tipFrame()) + " does not move the group's variables" +
+                  (extra.empty() ? "" : "; it also moves " + extra) +
+                  (missing.empty() ? "" : "; it lacks " + missing),
+              "plan a group whose joints are the whole chain from its base to its tip");
 }
 
 }  // namespace
@@ -97,14 +122,44 @@ LoadedRobot loadRobot(const RobotDescription& d) {
   UrdfChain chain;
   chain.base_link = d.base_link;
   chain.tip_link = d.tip_link;
+  std::string world_frame;
+  std::vector<std::string> group_variables;
+  if (!d.srdf.empty()) {
+    const SrdfModel srdf = loadSrdf(d.srdf);
+    robot.warnings.insert(robot.warnings.end(), srdf.warnings.begin(), srdf.warnings.end());
+    world_frame = srdfWorldFrame(srdf, d.urdf).frame;
+    if (!d.group.empty()) {
+      if (!d.base_link.empty() || !d.tip_link.empty()) {
+        throw std::invalid_argument("loadRobot: give a group or a chain (base, tip), not both");
+      }
+      const PlanningGroup group = resolvePlanningGroup(srdf, d.urdf, d.group);
+      if (!group.is_chain) {
+        std::string subgroups;
+        for (const std::string& g : group.subgroups) subgroups += (subgroups.empty() ? "" : ", ") + g;
+        throw Error(d.srdf, "group " + inQuotes(d.group),
+                    "the group's " + std::to_string(group.variables.size()) +
+                        " variables are not one chain",
+                    subgroups.empty() ? "plan a group that is one chain"
+                                      : "plan one of its subgroups (" + subgroups + ")");
+      }
+      chain.base_link = group.base_link;
+      chain.tip_link = group.tip_link;
+      robot.group = d.group;
+      group_variables = group.variables;
+    }
+  } else if (!d.group.empty()) {
+    throw std::invalid_argument("loadRobot: the group " + inQuotes(d.group) +
+                                " needs an SRDF (RobotDescription::srdf)");
+  }
   const KinematicModel kinematics = loadUrdfModel(d.urdf, chain);
+  if (!robot.group.empty()) checkGroupChain(d, kinematics, group_variables);
   UrdfGeometryOptions geometry_options;
   geometry_options.package_dirs = packageDirs(d);
   geometry_options.joint_values = d.joint_values;
   geometry_options.excluded_links = d.excluded_links;
   const RobotGeometry geometry = loadUrdfGeometry(d.urdf, kinematics, geometry_options);
   const CollisionModel loaded = buildCollisionModel(kinematics, geometry);
-  robot.world_frame = loaded.worldLink();
+  robot.world_frame = world_frame.empty() ? loaded.worldLink() : world_frame;
   robot.held_values = geometry.held_joints;
   for (const LinkGeometry& g : geometry.links) {
     if (standsStill(kinematics, geometry, g)) {

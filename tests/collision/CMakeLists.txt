@@ -16,7 +16,7 @@ cyclik_add_test(cyclik_collision_test
     sphere_motion_test.cpp
     urdf_collision_model_test.cpp
     whole_robot_test.cpp
-  LIBRARIES cyclik::collision cyclik::urdf tinyxml2::tinyxml2)
+  LIBRARIES cyclik::collision cyclik::urdf tinyxml::tinyxml)
 # Its own executable: it interposes the C allocator to count allocations.
 cyclik_add_test(cyclik_collision_no_allocation_test
   SOURCES no_allocation_test.cpp

@@ -4,7 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <tinyxml2.h>
+#include <tinyxml.h>
 
 #include <algorithm>
 #include <functional>
@@ -57,12 +57,12 @@ CollisionModel load(const StockRobot& robot, const std::string& base, const std:
 /// The links with a <collision> element, read from the URDF's XML directly (not through the
 /// loader under test).
 std::set<std::string> linksWithCollisionGeometry(const std::string& urdf) {
-  tinyxml2::XMLDocument doc;
-  EXPECT_EQ(doc.LoadFile(urdf.c_str()), tinyxml2::XML_SUCCESS) << urdf;
+  TiXmlDocument doc;
+  EXPECT_TRUE(doc.LoadFile(urdf.c_str())) << urdf;
   std::set<std::string> links;
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr;
-       l != nullptr; l = l->NextSiblingElement("link")) {
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  for (const TiXmlElement* l = robot ? robot->FirstChildElement("link") : nullptr; l != nullptr;
+       l = l->NextSiblingElement("link")) {
     if (l->FirstChildElement("collision") != nullptr) links.insert(l->Attribute("name"));
   }
   return links;
@@ -106,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ChainCase{"fetch_arm_with_torso", fetch, "base_link", "wrist_roll_link"},
                       ChainCase{"baxter_left_arm", baxter, "left_arm_mount", "left_gripper"},
                       ChainCase{"baxter_right_arm", baxter, "right_arm_mount", "right_gripper"}),
-    [](const ::testing::TestParamInfo<ChainCase>& info) { return std::string(info.param.robot); });
+    [](const ::testing::TestParamInfo<ChainCase>& p) { return std::string(p.param.robot); });
 
 // The state of the Fetch's arm group (torso_lift_link -> gripper_link) that reaches through the
 // mobile base: in collision with base_link, which lies above the chain's base.

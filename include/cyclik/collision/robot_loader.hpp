@@ -27,7 +27,9 @@ struct RobotDescription {
   /// The SRDF file: its planning groups, virtual joint and disable_collisions pairs (the
   /// allowed-collision matrix). Empty: no SRDF (the matrix is sampled, or read from acm_file).
   std::string srdf;
-  /// The SRDF planning group to plan (it must be one chain); empty: `chain`.
+  /// The SRDF planning group to plan: one chain (resolvePlanningGroup() in cyclik/urdf/srdf.hpp;
+  /// its tip is the tool of Cartesian goals), whose chain moves exactly the group's variables.
+  /// Empty: the chain of base_link and tip_link.
   std::string group;
   /// The chain to plan when there is no group: its base and tip links (empty: the URDF root,
   /// and the only leaf below the base; as UrdfChain in cyclik/urdf/urdf_loader.hpp).
@@ -43,8 +45,8 @@ struct RobotDescription {
   std::map<std::string, double> joint_values;
   /// Links whose geometry is left out of collision checking (LoadedRobot::warnings says so).
   std::vector<std::string> excluded_links;
-  /// SRDF disable_collisions pairs naming links the URDF lacks: skipped with one warning
-  /// (false, as MoveIt does) or refused (true).
+  /// SRDF disable_collisions pairs naming links the URDF lacks: skipped with one warning in
+  /// LoadedRobot::warnings (false, as MoveIt does) or refused (true).
   bool strict_srdf = false;
   /// An allowed-collision matrix file (allowed_collision_matrix.hpp) whose pairs are added to
   /// the adjacent pairs (and to the SRDF's); empty: none.
