@@ -624,9 +624,31 @@ void checkColladaNodes(const std::string& path, std::string_view text,
   }
 }
 
+/// What an <input> of a COLLADA document reads: names (skin joints, morph targets), numbers
+/// (what assimp 5.2 reads as floats: vertex data, skin weights and bind matrices, animation
+/// key times, values and tangents), or either (INTERPOLATION, which is a Name_array of
+/// LINEAR, BEZIER, ...; semantics assimp does not read).
+enum class Semantic { kNames, kNumbers, kAny };
+
+Semantic semanticKind(const std::string& semantic) {
+  static const char* const kNames[] = {"JOINT", "MORPH_TARGET"};
+  static const char* const kNumbers[] = {
+      "POSITION",   "NORMAL",   "TEXCOORD",    "COLOR",       "TANGENT",
+      "TEXTANGENT", "BINORMAL", "TEXBINORMAL", "WEIGHT",      "INV_BIND_MATRIX",
+      "INPUT",      "OUTPUT",   "IN_TANGENT",  "OUT_TANGENT", "MORPH_WEIGHT"};
+  for (const char* name : kNames) {
+    if (semantic == name) return Semantic::kNames;
+  }
+  for (const char* name : kNumbers) {
+    if (semantic == name) return Semantic::kNumbers;
+  }
+  return Semantic::kAny;
+}
+
 /// Checks every accessor of a COLLADA document stays inside its array, and that inputs read
-/// numbers from number arrays and joint names from name arrays: assimp 5.2 indexes them
-/// unchecked (reading out of bounds, or through an empty array).
+/// numbers from number arrays and names from name arrays where their semantic needs one
+/// (semanticKind()): assimp 5.2 indexes them unchecked (reading out of bounds, or through an
+/// empty array).
 void checkColladaAccessors(const std::string& path, std::string_view text,
                            const ColladaScan& scan) {
   for (const auto& entry : scan.accessors) {
@@ -656,7 +678,9 @@ void checkColladaAccessors(const std::string& path, std::string_view text,
     if (accessor == scan.accessors.end()) continue;
     const auto array = scan.arrays.find(accessor->second.array);
     if (array == scan.arrays.end()) continue;
-    const bool names = input.semantic == "JOINT";
+    const Semantic kind = semanticKind(input.semantic);
+    if (kind == Semantic::kAny) continue;
+    const bool names = kind == Semantic::kNames;
     if (array->second.names != names) {
       throw Error(path, lineText(lineAt(text, input.at)),
                   "the <input semantic=\"" + input.semantic + "\"> reads " +

@@ -371,6 +371,26 @@ TEST_F(MeshFiles, ColladaAccessorsStayInsideTheirArrays) {
                 "array 'a' holds names"));
 }
 
+TEST_F(MeshFiles, ColladaAnimationsLoadAndTheirKeysAreNumbers) {
+  // A sampler whose INTERPOLATION input reads a Name_array (LINEAR LINEAR), as exporters write.
+  const std::string dae = readTextFile(kDataDir + "/box_animated.dae");
+  const auto mesh = loadMesh(kDataDir + "/box_animated.dae");
+  EXPECT_EQ(mesh->num_tris, 12);
+  expectBox(*mesh, Vector3d::Constant(-0.5), Vector3d::Constant(0.5));
+  // Its key values (OUTPUT) read from that array of names instead: assimp 5.2 reads them as
+  // numbers, through an empty array.
+  std::string names = dae;
+  const std::string output = "semantic=\"OUTPUT\" source=\"#box-anim-output\"";
+  ASSERT_NE(names.find(output), std::string::npos);
+  names.replace(names.find(output), output.size(),
+                "semantic=\"OUTPUT\" source=\"#box-anim-interpolation\"");
+  const Error e = errorFor("output.dae", names);
+  EXPECT_THAT(e.what(), HasSubstr("the <input semantic=\"OUTPUT\"> reads numbers from the source "
+                                  "'box-anim-interpolation', whose array "
+                                  "'box-anim-interpolation-array' holds names"));
+  EXPECT_THAT(e.element(), HasSubstr("line 37"));
+}
+
 TEST_F(MeshFiles, ColladaIndexListsAreNumbersMatchingTheirCount) {
   const std::string leaf = "<node id=\"leaf\"><instance_geometry url=\"#g\"/></node>";
   const auto withTriangles = [&](const std::string& triangles) {
