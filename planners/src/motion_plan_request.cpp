@@ -47,8 +47,12 @@ MotionPlanRequest readMotionPlanRequest(const std::string& text, const Kinematic
     request.group_name = yml::string(root["group_name"], "group_name", context);
   }
   if (yml::has(root, "allowed_planning_time")) {
-    request.allowed_planning_time =
-        yml::number(root["allowed_planning_time"], "allowed_planning_time", context);
+    const YAML::Node time = root["allowed_planning_time"];
+    request.allowed_planning_time = yml::number(time, "allowed_planning_time", context);
+    if (request.allowed_planning_time < 0.0) {
+      yml::fail(context, time, "allowed_planning_time is negative (" + time.Scalar() + " s)",
+                "a time budget in seconds, 0 or more (MoveIt's default is 0: its planner's own)");
+    }
   }
 
   const Context start_context = context.at("start_state.joint_state");

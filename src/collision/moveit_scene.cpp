@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -130,6 +131,7 @@ std::string writeMesh(const YAML::Node& node, const std::string& what, const Con
   std::memcpy(stl.data(), "cyclik: mesh of a MoveIt PlanningScene", 38);
   const auto count = static_cast<std::uint32_t>(triangles.size());
   appendBytes(stl, &count, 4);
+  bool area = false;  // some triangle has an area, in the file's single precision
   for (size_t t = 0; t < triangles.size(); ++t) {
     const std::string name = what + ".triangles[" + std::to_string(t) + "]";
     const YAML::Node triangle = triangles[t];
@@ -138,7 +140,9 @@ std::string writeMesh(const YAML::Node& node, const std::string& what, const Con
     const std::vector<double> index = yml::numbers(indices, name, context, 3);
     const float zero[3] = {0.0f, 0.0f, 0.0f};  // the normal: readers recompute it
     appendBytes(stl, zero, sizeof zero);
-    for (const double k : index) {
+    Vector3d corners[3];
+    for (size_t c = 0; c < 3; ++c) {
+      const double k = index[c];
       if (k < 0 || k >= static_cast<double>(points.size()) || k != std::floor(k)) {
         yml::fail(context, indices,
                   name + " names the vertex " + std::to_string(k) + " of " +
@@ -148,9 +152,17 @@ std::string writeMesh(const YAML::Node& node, const std::string& what, const Con
       const float xyz[3] = {static_cast<float>(p.x()), static_cast<float>(p.y()),
                             static_cast<float>(p.z())};
       appendBytes(stl, xyz, sizeof xyz);
+      corners[c] = Vector3d(xyz[0], xyz[1], xyz[2]);
     }
+    area = area || (corners[1] - corners[0]).cross(corners[2] - corners[0]).squaredNorm() > 0.0;
     const std::uint16_t attributes = 0;
     appendBytes(stl, &attributes, 2);
+  }
+  if (!area) {
+    yml::fail(context, node,
+              what + " has no triangle of non-zero area (" + std::to_string(triangles.size()) +
+                  " degenerate): it could never collide",
+              "a triangle's three vertices must not lie on one line");
   }
   char file[40];
   std::snprintf(file, sizeof file, "mesh_%016llx.stl",
@@ -162,9 +174,11 @@ std::string writeMesh(const YAML::Node& node, const std::string& what, const Con
 
 /// The PlanningScene's refusals that are not about one object.
 void refuseUnsupported(const YAML::Node& root, const Context& context) {
-  if (yml::has(root, "robot_state")) {
-    const YAML::Node attached = root["robot_state"]["attached_collision_objects"];
-    if (attached.IsDefined() && attached.IsSequence() && attached.size() > 0) {
+  const YAML::Node robot_state = yml::map(root["robot_state"], "robot_state", context, true);
+  if (yml::has(robot_state, "attached_collision_objects")) {
+    const YAML::Node attached = yml::list(robot_state["attached_collision_objects"],
+                                          "robot_state.attached_collision_objects", context, true);
+    if (attached.size() > 0) {
       yml::fail(context, attached,
                 "attached_collision_objects are not supported (" +
                     std::to_string(attached.size()) + " in robot_state)",
@@ -172,9 +186,10 @@ void refuseUnsupported(const YAML::Node& root, const Context& context) {
     }
   }
   if (yml::has(root, "world") && yml::has(root["world"], "octomap")) {
-    const YAML::Node octomap = root["world"]["octomap"];
-    const YAML::Node data = yml::has(octomap, "octomap") ? octomap["octomap"]["data"] : YAML::Node();
-    if (data.IsDefined() && data.IsSequence() && data.size() > 0) {
+    const YAML::Node octomap = yml::map(root["world"]["octomap"], "world.octomap", context, true);
+    const YAML::Node inner = yml::map(octomap["octomap"], "world.octomap.octomap", context, true);
+    const YAML::Node data = yml::list(inner["data"], "world.octomap.octomap.data", context, true);
+    if (data.size() > 0) {
       yml::fail(context, octomap, "octomaps are not supported (world.octomap holds data)");
     }
   }
@@ -198,8 +213,9 @@ void readObject(const YAML::Node& object, size_t index, const MoveItSceneOptions
                 "a scene file is read as a whole: only ADD (0)");
     }
   }
-  if (yml::has(object, "header") && yml::has(object["header"], "frame_id")) {
-    const YAML::Node frame = object["header"]["frame_id"];
+  const YAML::Node header = yml::map(object["header"], "header", context, true);
+  if (yml::has(header, "frame_id")) {
+    const YAML::Node frame = header["frame_id"];
     const std::string id_frame = frame.IsNull() ? "" : yml::string(frame, "frame_id", context);
     const auto& frames = options.base_frames;
     if (!id_frame.empty() && std::find(frames.begin(), frames.end(), id_frame) == frames.end()) {
@@ -208,8 +224,8 @@ void readObject(const YAML::Node& object, size_t index, const MoveItSceneOptions
                 "MoveItSceneOptions::base_frames if it is the same");
     }
   }
-  const YAML::Node planes = object["planes"];
-  if (planes.IsDefined() && planes.IsSequence() && planes.size() > 0) {
+  const YAML::Node planes = yml::list(object["planes"], "planes", context, true);
+  if (planes.size() > 0) {
     yml::fail(context, planes, "planes are not supported");
   }
   const Isometry3d X_BP =
@@ -254,6 +270,16 @@ void readAllowedPairs(const YAML::Node& node, const Context& file_context, MoveI
   const Context context = file_context.at("allowed_collision_matrix");
   const std::vector<std::string> names =
       yml::strings(yml::require(node, "entry_names", context), "entry_names", context);
+  std::map<std::string, size_t> first;  // of each name, its index in entry_names
+  for (size_t a = 0; a < names.size(); ++a) {
+    const auto [at, inserted] = first.emplace(names[a], a);
+    if (!inserted) {
+      yml::fail(context, node["entry_names"][a],
+                "entry_names[" + std::to_string(a) + "] names '" + names[a] +
+                    "' again (entry_names[" + std::to_string(at->second) + "])",
+                "each link or object is one row and one column of the matrix");
+    }
+  }
   const YAML::Node rows = yml::list(yml::require(node, "entry_values", context), "entry_values",
                                     context);
   if (rows.size() != names.size()) {
@@ -313,8 +339,9 @@ MoveItScene readMoveItScene(const std::string& text, const MoveItSceneOptions& o
   if (yml::has(root, "allowed_collision_matrix")) {
     readAllowedPairs(root["allowed_collision_matrix"], context, scene);
   }
-  if (yml::has(root, "robot_state") && yml::has(root["robot_state"], "joint_state")) {
-    yml::jointState(root["robot_state"]["joint_state"], context.at("robot_state.joint_state"),
+  const YAML::Node robot_state = yml::map(root["robot_state"], "robot_state", context, true);
+  if (yml::has(robot_state, "joint_state")) {
+    yml::jointState(robot_state["joint_state"], context.at("robot_state.joint_state"),
                     scene.joint_names, scene.joint_positions);
   }
   return scene;

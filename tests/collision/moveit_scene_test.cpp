@@ -324,8 +324,88 @@ INSTANTIATE_TEST_SUITE_P(
                  "collision object 't'", "primitives is not a list"},
         BadScene{"object_not_a_map", "world:\n  collision_objects: [7]\n",
                  "world.collision_objects[0]", "not a map"},
-        BadScene{"syntax", "world: [\n", "line ", "not valid YAML"}),
+        BadScene{"syntax", "world: [\n", "line ", "not valid YAML"},
+        // Half-read files: yaml-cpp keeps the first of two keys and reads one document.
+        BadScene{"two_worlds",
+                 "world:\n  collision_objects: []\nworld:\n  collision_objects: [{id: t}]\n",
+                 "the top level (line 3", "the key 'world' is given twice (first at line 1)"},
+        BadScene{"two_ids", "world:\n  collision_objects:\n    - id: t\n      id: u\n",
+                 "world.collision_objects[0] (line 4", "the key 'id' is given twice"},
+        BadScene{"two_documents", oneObject("t", kBox, kIdentityPose) + "---\n" +
+                                      oneObject("u", kBox, kIdentityPose),
+                 "line 8", "the file holds a second YAML document"},
+        BadScene{"key_not_a_scalar", "? [a, b]\n: 1\nworld: {collision_objects: []}\n",
+                 "the top level (line 1", "a key is a list or a map"},
+        BadScene{"alias",
+                 "world:\n  collision_objects:\n    - id: a\n      primitives: &p [" + kBox +
+                     "]\n      primitive_poses: [" + kIdentityPose + "]\n    - id: b\n"
+                     "      primitives: *p\n      primitive_poses: [" + kIdentityPose + "]\n",
+                 "world.collision_objects[1].primitives (line 7",
+                 "the alias '*p' is not read: YAML aliases are refused"},
+        BadScene{"too_deep", "world: " + std::string(100, '[') + std::string(100, ']') + "\n",
+                 "world[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]"
+                 "[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]"
+                 "[0][0][0][0][0][0][0][0][0][0] (line 1, column 71)",
+                 "the YAML nests deeper than 64 lists and maps"},
+        // Silent acceptances.
+        BadScene{"header_scalar", "world:\n  collision_objects:\n    - id: t\n      header: 5\n",
+                 "collision object 't' (line 4", "header is not a map"},
+        BadScene{"robot_state_scalar", "robot_state: 5\nworld: {collision_objects: []}\n",
+                 "line 1", "robot_state is not a map"},
+        BadScene{"entry_names_twice",
+                 "world: {collision_objects: []}\nallowed_collision_matrix:\n"
+                 "  entry_names: [a, a]\n  entry_values: [[false, false], [false, false]]\n",
+                 "allowed_collision_matrix (line 3", "entry_names[1] names 'a' again (entry_names[0])"},
+        BadScene{"binary_id", "world:\n  collision_objects:\n    - id: !!binary dA==\n",
+                 "world.collision_objects[0] (line 3", "id is a !!binary scalar, not text"},
+        BadScene{"id_not_utf8", "world:\n  collision_objects:\n    - id: t\xff\n",
+                 "world.collision_objects[0] (line 3", "id \"t<FF>\" is not valid UTF-8"}),
     [](const ::testing::TestParamInfo<BadScene>& param) { return std::string(param.param.name); });
+
+// One anchored list of 1,000 boxes aliased by 1,000 objects (69 kB): a million obstacles, each
+// with its own FCL geometry, were made of it. No file MoveIt writes holds an alias.
+TEST(MoveItScene, AliasesAreRefusedBeforeTheyAreExpanded) {
+  std::string boxes;
+  for (int k = 0; k < 1000; ++k) boxes += (k == 0 ? "" : ", ") + kBox;
+  std::string poses;
+  for (int k = 0; k < 1000; ++k) poses += (k == 0 ? "" : ", ") + kIdentityPose;
+  std::string text = "world:\n  collision_objects:\n    - id: o0\n      primitives: &b [" + boxes +
+                     "]\n      primitive_poses: &p [" + poses + "]\n";
+  for (int k = 1; k < 1000; ++k) {
+    text += "    - {id: o" + std::to_string(k) + ", primitives: *b, primitive_poses: *p}\n";
+  }
+  const auto error = errorOf([&] { parseMoveItScene(text, {}, "bomb.yaml"); });
+  ASSERT_TRUE(error);
+  EXPECT_EQ(error->file(), "bomb.yaml");
+  EXPECT_THAT(error->element(), HasSubstr("world.collision_objects[1].primitives (line 6"));
+  EXPECT_THAT(error->message(), HasSubstr("the alias '*b' is not read"));
+  // The same list written out in full is read: 1,000 obstacles of one object.
+  const std::string full = "world:\n  collision_objects:\n    - id: o0\n      primitives: [" +
+                           boxes + "]\n      primitive_poses: [" + poses + "]\n";
+  EXPECT_EQ(parseMoveItScene(full, {}, "full.yaml").world.size(), 1000);
+}
+
+TEST(MoveItScene, AMeshOfOnlyZeroAreaTrianglesIsRefused) {
+  const auto scene = [](const std::string& triangles) {
+    return "world:\n  collision_objects:\n    - id: line\n      meshes:\n"
+           "        - vertices: [[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]]\n"
+           "          triangles: " +
+           triangles + "\n      mesh_poses: [{position: [0, 0, 0]}]\n";
+  };
+  const test::ScratchDir dir("moveit_flat_mesh");
+  MoveItSceneOptions options;
+  options.mesh_dir = dir.path().string();
+  // Three points on a line, and a triangle that repeats a vertex: it can never collide.
+  const auto error =
+      errorOf([&] { parseMoveItScene(scene("[[0, 1, 2], [0, 0, 3]]"), options, "flat.yaml"); });
+  ASSERT_TRUE(error);
+  EXPECT_EQ(error->file(), "flat.yaml");
+  EXPECT_THAT(error->element(), HasSubstr("collision object 'line' (line 5"));
+  EXPECT_THAT(error->message(),
+              HasSubstr("meshes[0] has no triangle of non-zero area (2 degenerate)"));
+  // One triangle with an area among them: read.
+  EXPECT_EQ(parseMoveItScene(scene("[[0, 1, 2], [0, 1, 3]]"), options, "ok.yaml").world.size(), 1);
+}
 
 TEST(MoveItScene, LoadErrorsNameTheFile) {
   const test::ScratchDir dir("moveit_scene");

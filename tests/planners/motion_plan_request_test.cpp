@@ -71,14 +71,26 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
+/// A request that must be refused: part of the error's element and of its message.
+struct BadRequest {
+  std::string text;
+  const char* element;
+  const char* message;
+};
+
+void expectRefused(const KinematicModel& model, const std::vector<BadRequest>& cases) {
+  for (const BadRequest& c : cases) {
+    const auto error = errorOf([&] { parseMotionPlanRequest(c.text, model, "r.yaml"); });
+    ASSERT_TRUE(error) << c.message;
+    EXPECT_EQ(error->file(), "r.yaml");
+    EXPECT_THAT(error->element(), HasSubstr(c.element)) << c.message;
+    EXPECT_THAT(error->message(), HasSubstr(c.message));
+  }
+}
+
 TEST(MotionPlanRequest, BadInputIsRefusedNamingFileEntryAndLine) {
   const KinematicModel model = mbmArm();
-  struct Case {
-    std::string text;
-    const char* element;
-    const char* message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<BadRequest> cases = {
       {replaced(kRequest, "      - {joint_name: panda_joint2, position: 0.2}\n", ""),
        "goal_constraints[0].joint_constraints (line 5", "'panda_joint2' of the model"},
       {replaced(kRequest, "panda_joint5, panda_joint6", "panda_joint6, panda_joint6"),
@@ -93,16 +105,42 @@ TEST(MotionPlanRequest, BadInputIsRefusedNamingFileEntryAndLine) {
       {"goal_constraints: []\nstart_state: {joint_state: {name: [], position: []}}\n", "line ",
        "'panda_joint1' of the model"},
   };
-  for (const Case& c : cases) {
-    const auto error = errorOf([&] { parseMotionPlanRequest(c.text, model, "r.yaml"); });
-    ASSERT_TRUE(error) << c.message;
-    EXPECT_EQ(error->file(), "r.yaml");
-    EXPECT_THAT(error->element(), HasSubstr(c.element)) << c.message;
-    EXPECT_THAT(error->message(), HasSubstr(c.message));
-  }
+  expectRefused(model, cases);
   const auto missing = errorOf([&] { loadMotionPlanRequest("/nonexistent/r.yaml", model); });
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->file(), "/nonexistent/r.yaml");
+}
+
+// What yaml-cpp's tree hides (a second key, a second document, aliases, deep nesting) and
+// values that were taken without a word.
+TEST(MotionPlanRequest, HalfReadOrSilentlyTakenInputIsRefused) {
+  const KinematicModel model = mbmArm();
+  const std::vector<BadRequest> cases = {
+      {kRequest + "group_name: other\n", "the top level (line 16",
+       "the key 'group_name' is given twice (first at line 1)"},
+      {replaced(kRequest, "{joint_name: panda_joint2, position: 0.2}",
+                "{joint_name: panda_joint2, position: 0.2, position: 2}"),
+       "goal_constraints[0].joint_constraints[2] (line 7", "the key 'position' is given twice"},
+      {kRequest + "---\n" + kRequest, "line 16", "the file holds a second YAML document"},
+      {replaced(kRequest, "joint_constraints:\n", "joint_constraints: &goal\n") +
+           "path_constraints: {joint_constraints: *goal}\n",
+       "path_constraints.joint_constraints (line 16", "the alias '*goal' is not read"},
+      {"group_name: " + std::string(80, '[') + std::string(80, ']') + "\n", "(line 1",
+       "the YAML nests deeper than 64 lists and maps"},
+      {replaced(kRequest, "allowed_planning_time: 60", "allowed_planning_time: -5"),
+       "line 2", "allowed_planning_time is negative (-5 s)"},
+      {replaced(kRequest, "group_name: panda_arm", "group_name: panda\xff_arm"), "line 1",
+       "group_name \"panda<FF>_arm\" is not valid UTF-8"},
+      {replaced(kRequest, "group_name: panda_arm", "group_name: !!binary cGFuZGFfYXJt"), "line 1",
+       "group_name is a !!binary scalar, not text"},
+  };
+  expectRefused(model, cases);
+  // A budget of 0 (MoveIt's default: the planner's own) is read.
+  EXPECT_EQ(parseMotionPlanRequest(replaced(kRequest, "allowed_planning_time: 60",
+                                            "allowed_planning_time: 0"),
+                                   model, "r.yaml")
+                .allowed_planning_time,
+            0.0);
 }
 
 /// The arm's collision model with the SRDF's allowed-collision matrix.

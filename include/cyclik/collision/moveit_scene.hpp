@@ -34,7 +34,14 @@
 ///   scene with meshes is refused.
 /// - Refused by name: `robot_state.attached_collision_objects` not empty, a `world.octomap`
 ///   with data, `planes` on an object, an `operation` other than ADD (REMOVE, APPEND, MOVE),
-///   a `header.frame_id` that is not a base frame.
+///   a `header.frame_id` that is not a base frame, a `header` or `robot_state` that is not a
+///   map, a name given twice in `entry_names`, an inline mesh whose triangles all have zero
+///   area (it could never collide).
+/// - The file is read whole or refused (what yaml-cpp's tree would hide): a key given twice in
+///   a map (two `world:`, two `id:`), a second YAML document (`---`), an alias (`*name`: MoveIt
+///   never writes them, and each would be expanded into obstacles of its own), a key that is
+///   not a scalar, nesting deeper than 64 lists and maps. Strings (ids, names, frames) are
+///   UTF-8 text, not `!!binary`.
 /// Errors (cyclik::Error) name the file, the object (`collision object 'id'`) and the YAML line
 /// and column.
 

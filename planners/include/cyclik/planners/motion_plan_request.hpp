@@ -13,6 +13,9 @@
 /// ignored; a variable missing from either is an error. Only the first goal constraint is
 /// read, and only its joint constraints (position and orientation constraints are ignored:
 /// `goal_constraints[0]` without joint constraints is an error). Other keys are ignored.
+/// `allowed_planning_time` is 0 or more; `group_name` UTF-8 text (not `!!binary`). As for the
+/// PlanningScene (moveit_scene.hpp), the file is read whole or refused: a key given twice, a
+/// second YAML document, an alias, nesting deeper than 64 lists and maps are errors.
 
 #include <string>
 
@@ -31,7 +34,8 @@ struct MotionPlanRequest {
 
 /// Reads a MotionPlanRequest YAML file for `model`.
 /// @throws cyclik::Error naming the file, the entry and its YAML line for a missing key, a wrong
-/// type, a variable of the model missing from the start or the goal, or a joint given twice.
+/// type, a variable of the model missing from the start or the goal, a joint given twice, or
+/// any refusal above.
 MotionPlanRequest loadMotionPlanRequest(const std::string& path, const KinematicModel& model);
 /// The same from text.
 MotionPlanRequest parseMotionPlanRequest(const std::string& text, const KinematicModel& model,
