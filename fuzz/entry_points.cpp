@@ -1,10 +1,13 @@
 #include "entry_points.hpp"
 
+#include <filesystem>
 #include <string>
 
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/collision/mesh_loader.hpp"
+#include "cyclik/collision/moveit_scene.hpp"
 #include "cyclik/kinematics/error.hpp"
+#include "cyclik/planners/motion_plan_request.hpp"
 #include "cyclik/urdf/urdf_collision.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 #include "support/scratch_dir.hpp"
@@ -75,11 +78,35 @@ void mesh(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void moveitScene(const std::uint8_t* data, std::size_t size) {
+  static const test::ScratchDir dir("fuzz_moveit_scene");  // of this process, removed at exit
+  MoveItSceneOptions options;
+  options.mesh_dir = dir.path().string();
+  expectErrorOrSuccess([&] { parseMoveItScene(text(data, size), options, "fuzz.yaml"); });
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    std::filesystem::remove(entry.path());  // the meshes of this input (named by their bytes)
+  }
+}
+
+void motionPlanRequest(const std::uint8_t* data, std::size_t size) {
+  static const KinematicModel* const arm = [] {
+    UrdfChain chain;
+    chain.base_link = "panda_link0";
+    chain.tip_link = "panda_hand";
+    return new KinematicModel(
+        loadUrdfModel(std::string(CYCLIK_ROBOTS_DIR) + "/mbm_panda/panda.urdf", chain));
+  }();
+  expectErrorOrSuccess(
+      [&] { planners::parseMotionPlanRequest(text(data, size), *arm, "fuzz.yaml"); });
+}
+
 EntryPoint entryPoint(const std::string& target) {
   if (target == "urdf_model") return urdfModel;
   if (target == "urdf_geometry") return urdfGeometry;
   if (target == "scene") return scene;
   if (target == "mesh") return mesh;
+  if (target == "moveit_scene") return moveitScene;
+  if (target == "motion_plan_request") return motionPlanRequest;
   return nullptr;
 }
 

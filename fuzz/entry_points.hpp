@@ -30,8 +30,15 @@ void scene(const std::uint8_t* data, std::size_t size);
 /// URDF or a scene could give them).
 void mesh(const std::uint8_t* data, std::size_t size);
 
-/// The entry point of a target by its name (urdf_model, urdf_geometry, scene, mesh), or
-/// nullptr.
+/// parseMoveItScene() (a PlanningScene YAML), inline meshes written as STL files into a
+/// directory of this process's own and loaded.
+void moveitScene(const std::uint8_t* data, std::size_t size);
+/// planners::parseMotionPlanRequest() for the MotionBenchMaker Panda's arm (panda_joint1..7,
+/// models/third_party/mbm_panda).
+void motionPlanRequest(const std::uint8_t* data, std::size_t size);
+
+/// The entry point of a target by its name (urdf_model, urdf_geometry, scene, mesh,
+/// moveit_scene, motion_plan_request), or nullptr.
 EntryPoint entryPoint(const std::string& target);
 
 }  // namespace cyclik::fuzz

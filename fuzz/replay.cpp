@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   }
   const cyclik::fuzz::EntryPoint run = cyclik::fuzz::entryPoint(argv[1]);
   if (run == nullptr) {
-    std::fprintf(stderr, "unknown fuzz target '%s' (urdf_model, urdf_geometry, scene, mesh)\n",
+    std::fprintf(stderr,
+                 "unknown fuzz target '%s' (urdf_model, urdf_geometry, scene, mesh, "
+                 "moveit_scene, motion_plan_request)\n",
                  argv[1]);
     return 2;
   }
