@@ -458,11 +458,18 @@ void CartesianGoalRegion::sampleGoal(ompl::base::State* state) const {
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     VectorXd q;
-    if (core_->findNew(q)) {
-      core_->write(q, state);
-      return;
-    }
     const std::vector<VectorXd>& found = core_->found();
+    // Until a state exists, searches follow one another in this call: a placeholder written
+    // after each failed search would be skipped by nextGoal() with a warning, one a search.
+    // Once the run's searches found none, no more are made.
+    if (!found.empty() || searching()) {
+      do {
+        if (core_->findNew(q)) {
+          core_->write(q, state);
+          return;
+        }
+      } while (found.empty() && searching());
+    }
     if (!found.empty()) {
       core_->write(found[next_++ % found.size()], state);
       return;
@@ -475,14 +482,19 @@ void CartesianGoalRegion::sampleGoal(ompl::base::State* state) const {
   core_->writeInvalid(state);
 }
 
+bool CartesianGoalRegion::searching() const {
+  return core_->searches() < core_->options().max_goals && !core_->exhausted();
+}
+
 unsigned int CartesianGoalRegion::maxSampleCount() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (core_->found().empty() && !searching()) return 0;  // the one placeholder written
   return static_cast<unsigned int>(core_->options().max_goals);
 }
 
 bool CartesianGoalRegion::couldSample() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return !core_->found().empty() ||
-         (core_->searches() < core_->options().max_goals && !core_->exhausted());
+  return !core_->found().empty() || searching();
 }
 
 double CartesianGoalRegion::distanceGoal(const ompl::base::State* state) const {

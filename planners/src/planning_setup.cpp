@@ -337,8 +337,14 @@ PlanResult PlanningSetup::plan(double time_limit) {
   result.exact = result.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
   result.goal = goalStats();
   if (!result.exact) {
-    if (cartesian && result.goal.goals == 0 &&
+    if (cartesian && result.goal.goals == 0 && result.goal.ik_attempts == 0 &&
         result.status != ompl::base::PlannerStatus::CRASH) {
+      // Not the goal's failure: the planner stopped before it asked for a goal state.
+      result.status = ompl::base::PlannerStatus::TIMEOUT;
+      result.message = "the time limit of " + formatNumber(time_limit) +
+                       " s is too small for one IK attempt: no goal state was sought";
+    } else if (cartesian && result.goal.goals == 0 &&
+               result.status != ompl::base::PlannerStatus::CRASH) {
       result.status = ompl::base::PlannerStatus::INVALID_GOAL;
       result.message = "no goal state: " + std::to_string(result.goal.ik_attempts) +
                        " IK attempts found no within-limits collision-free solution (" +

@@ -15,6 +15,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cyclik/kinematics/error.hpp"
@@ -168,6 +170,59 @@ TEST_F(Planning, UnreachableGoalEndsWithAClearStatus) {
       EXPECT_NE(r.message.find("no goal state"), std::string::npos) << r.message;
     }
   }
+}
+
+/// Counts the OMPL messages that hold `text` while it exists (then the previous handler again).
+class OmplMessageCount : public ompl::msg::OutputHandler {
+ public:
+  explicit OmplMessageCount(std::string text) : text_(std::move(text)) {
+    level_ = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::useOutputHandler(this);
+  }
+  ~OmplMessageCount() override {
+    ompl::msg::restorePreviousOutputHandler();
+    ompl::msg::setLogLevel(level_);
+  }
+  void log(const std::string& text, ompl::msg::LogLevel, const char*, int) override {
+    if (text.find(text_) != std::string::npos) ++count_;
+  }
+  int count() const { return count_; }
+
+ private:
+  std::string text_;
+  ompl::msg::LogLevel level_;
+  std::atomic<int> count_{0};
+};
+
+// Each of the ten searches for a goal state that found none wrote a placeholder state, and
+// OMPL said "Skipping invalid goal state" for each: ten lines for one unreachable goal.
+TEST_F(Planning, AnUnreachableGoalIsNotABurstOfSkippedGoalStates) {
+  Isometry3d far = problem.X_BG;
+  far.translation() = Vector3d(4.0, 0.0, 0.5);
+  auto setup = makeSetup(CartesianGoal::pose(far), false);
+  PlanResult r;
+  int skipped = 0;
+  {
+    const OmplMessageCount count("Skipping invalid goal state");
+    r = setup->plan(10.0);
+    skipped = count.count();
+  }
+  EXPECT_EQ(r.status, ompl::base::PlannerStatus::INVALID_GOAL) << r.status.asString();
+  EXPECT_GT(setup->goalStats().ik_calls, 1);  // several searches, each of which found nothing
+  EXPECT_LE(skipped, 1);
+}
+
+// plan(1e-300) ends the planner before it asks for a goal state: not "no goal state".
+TEST_F(Planning, ATimeLimitTooSmallForOneIkAttemptSaysSo) {
+  auto setup = makeSetup(CartesianGoal::pose(problem.X_BG), false);
+  const PlanResult r = setup->plan(1e-300);
+  EXPECT_FALSE(r.exact);
+  EXPECT_EQ(setup->goalStats().ik_attempts, 0);
+  EXPECT_EQ(r.status, ompl::base::PlannerStatus::TIMEOUT) << r.status.asString();
+  EXPECT_NE(r.message.find("1e-300 s is too small for one IK attempt"), std::string::npos)
+      << r.message;
+  EXPECT_EQ(r.message.find("no goal state:"), std::string::npos) << r.message;
 }
 
 TEST_F(Planning, CollidingGoalEndsWithAClearStatus) {

@@ -129,12 +129,16 @@ struct GoalSamplerStats {
 
 /// A Cartesian goal as a GoalSampleableRegion: sampleGoal() runs the IK in the calling thread.
 ///
-/// - sampleGoal() makes a new distinct goal state (at most options.attempts_per_sample IK
-///   attempts) until max_goals exist or the run's attempt budget is spent, then hands out the
-///   states found in turn ("max samples before repeating"). Without any, it writes a state
-///   that fails satisfiesBounds(), which nextGoal() skips ("Skipping invalid goal state").
-/// - maxSampleCount() == options.max_goals; couldSample() turns false when no goal state was
-///   found in the first max_goals searches, so planners end at once with "no valid goal"
+/// - sampleGoal() makes a new distinct goal state (a search of at most
+///   options.attempts_per_sample IK attempts) until max_goals exist or the run's attempt budget
+///   is spent, then hands out the states found in turn ("max samples before repeating"). While
+///   no state exists, a failed search is followed by the next in the same call (up to max_goals
+///   searches, each also bounded by sample_timeout: the planner's deadline is checked between
+///   calls). When none of them found one, it writes a state that fails satisfiesBounds(),
+///   which nextGoal() skips ("Skipping invalid goal state": one such line a run, not one a
+///   search).
+/// - maxSampleCount() == options.max_goals, and 0 once the run's searches found no state;
+///   couldSample() turns false then too, so planners end at once with "no valid goal"
 ///   (RRTConnect: INVALID_GOAL) instead of waiting for their deadline.
 /// - distanceGoal() is the task-space error: max over the goal-frame axes of |error_i| /
 ///   tolerance_i for the nearest target (dimensionless; 1 on the tolerance boundary); the
@@ -172,6 +176,8 @@ class CartesianGoalRegion : public ompl::base::GoalSampleableRegion {
 
  private:
   class Core;  // the sampling core both goal classes share (goal_sampler.cpp)
+  /// The run has searches left (fewer than max_goals made, budget not spent). Under mutex_.
+  bool searching() const;
   mutable std::mutex mutex_;
   std::unique_ptr<Core> core_;
   mutable size_t next_ = 0;

@@ -208,7 +208,9 @@ class PlanningSetup {
   /// failures: they are the status. When a Cartesian goal sampler (the problem definition's
   /// goal) found no goal state at all the status is INVALID_GOAL (OMPL's RRTConnect says
   /// TIMEOUT then, even before its deadline) and `message` says how many IK solutions were
-  /// rejected in collision; other goals keep the planner's status.
+  /// rejected in collision; when the time limit ended the planner before one IK attempt was
+  /// made (a limit such as 1e-300 s), the status is TIMEOUT and `message` says the limit is too
+  /// small for one IK attempt. Other goals keep the planner's status.
   /// There is no unlimited planning: unlike solveIk()'s attempt cap, nothing else would end a
   /// planner on a problem without a solution. For that, call simpleSetup().solve() with a
   /// termination condition of your own.
