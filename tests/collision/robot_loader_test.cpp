@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -128,6 +129,64 @@ TEST(RobotLoader, ExcludedLinksAreSaidAndAMatrixFileAddsToTheAdjacentPairs) {
   const AllowedCollisionMatrix& acm = added.model->allowedCollisions();
   EXPECT_EQ(acm.count(AllowedReason::kAdjacent), adjacent_pairs);
   EXPECT_TRUE(acm.allowed(acm.find("base_link"), acm.find("gripper_link")));
+}
+
+RobotDescription group(const std::string& robot, const std::string& name) {
+  RobotDescription d;
+  d.urdf = kRobotsDir + "/mbm_" + robot + "/" + robot + ".urdf";
+  d.srdf = kRobotsDir + "/mbm_" + robot + "/" + robot + ".srdf";
+  d.group = name;
+  return d;
+}
+
+// The planning groups of the stock SRDFs, unchanged: the chain, the world frame, the SRDF's
+// matrix with the pairs of links this URDF lacks skipped and said.
+TEST(RobotLoader, StockSrdfGroupsPlanTheirChainInTheirWorld) {
+  const LoadedRobot fetch = loadRobot(group("fetch", "arm_with_torso"));
+  EXPECT_EQ(fetch.group, "arm_with_torso");
+  EXPECT_EQ(fetch.world_frame, "base_link");
+  const KinematicModel& km = fetch.model->kinematics();
+  ASSERT_EQ(km.nq(), 8);
+  EXPECT_EQ(km.variable(0).name, "torso_lift_joint");
+  EXPECT_EQ(km.baseFrame(), "base_link");
+  EXPECT_EQ(km.tipFrame(), "wrist_roll_link");
+  const auto skipped =
+      std::find_if(fetch.warnings.begin(), fetch.warnings.end(),
+                   [](const std::string& w) { return w.find("87 of 162") != std::string::npos; });
+  EXPECT_NE(skipped, fetch.warnings.end());
+  EXPECT_GT(fetch.model->allowedCollisions().count(AllowedReason::kNever), 0);
+
+  const LoadedRobot arm = loadRobot(group("fetch", "arm"));
+  EXPECT_EQ(arm.model->kinematics().baseFrame(), "torso_lift_link");
+  EXPECT_GE(arm.model->findLink("base_link"), 0);  // above the group's base, still checked
+
+  const LoadedRobot left = loadRobot(group("baxter", "left_arm"));
+  EXPECT_EQ(left.world_frame, "world");
+  EXPECT_EQ(left.model->kinematics().nq(), 7);
+  EXPECT_EQ(left.model->kinematics().tipFrame(), "left_gripper");
+  EXPECT_GE(left.model->findLink("right_upper_shoulder"), 0);  // the other arm, held
+  const MoveItSceneOptions scene = left.sceneOptions();
+  EXPECT_NE(std::find(scene.world_frames.begin(), scene.world_frames.end(), "base"),
+            scene.world_frames.end());
+
+  const LoadedRobot panda = loadRobot(group("panda", "panda_arm"));
+  EXPECT_EQ(panda.world_frame, "world");
+  EXPECT_EQ(panda.model->kinematics().tipFrame(), "panda_link8");
+}
+
+TEST(RobotLoader, AGroupThatIsNotOneChainIsRefusedNamingItsSubgroups) {
+  const std::string message = messageOf([] { loadRobot(group("baxter", "both_arms")); });
+  EXPECT_THAT(message, HasSubstr("baxter.srdf"));
+  EXPECT_THAT(message, HasSubstr("both_arms"));
+  EXPECT_THAT(message, HasSubstr("not one chain"));
+  EXPECT_THAT(message, HasSubstr("left_arm"));
+  EXPECT_THAT(messageOf([] { loadRobot(group("fetch", "no_group")); }), HasSubstr("no_group"));
+  RobotDescription both = group("fetch", "arm");
+  both.base_link = "base_link";
+  EXPECT_THROW(loadRobot(both), std::invalid_argument);
+  RobotDescription strict = group("fetch", "arm");
+  strict.strict_srdf = true;
+  EXPECT_THAT(messageOf([&] { loadRobot(strict); }), HasSubstr("fetch.srdf"));
 }
 
 TEST(RobotLoader, BadDescriptionsAreNamed) {
