@@ -37,7 +37,8 @@ VectorXd toModelOrder(const KinematicModel& model, const std::vector<std::string
   return q;
 }
 
-MotionPlanRequest readMotionPlanRequest(const std::string& text, const KinematicModel& model,
+/// The request; its start and goal in `model`'s order when a model is given.
+MotionPlanRequest readMotionPlanRequest(const std::string& text, const KinematicModel* model,
                                         const std::string& source_name) {
   const YAML::Node root = yml::parse(text, source_name);
   const Context context{source_name, {}};
@@ -61,7 +62,9 @@ MotionPlanRequest readMotionPlanRequest(const std::string& text, const Kinematic
   std::vector<std::string> names;
   std::vector<double> positions;
   yml::jointState(state, start_context, names, positions);
-  request.start = toModelOrder(model, names, positions, state, start_context);
+  if (model != nullptr) request.start = toModelOrder(*model, names, positions, state, start_context);
+  request.start_names = names;
+  request.start_positions = positions;
 
   const YAML::Node goals =
       yml::list(yml::require(root, "goal_constraints", context), "goal_constraints", context);
@@ -78,7 +81,7 @@ MotionPlanRequest readMotionPlanRequest(const std::string& text, const Kinematic
     names.push_back(yml::string(yml::require(joints[i], "joint_name", c), "joint_name", c));
     positions.push_back(yml::number(yml::require(joints[i], "position", c), "position", c));
   }
-  request.goal = toModelOrder(model, names, positions, joints, goal_context);
+  if (model != nullptr) request.goal = toModelOrder(*model, names, positions, joints, goal_context);
   return request;
 }
 
@@ -86,7 +89,16 @@ MotionPlanRequest readMotionPlanRequest(const std::string& text, const Kinematic
 
 MotionPlanRequest parseMotionPlanRequest(const std::string& text, const KinematicModel& model,
                                          const std::string& source_name) {
-  return yml::guarded(source_name, [&] { return readMotionPlanRequest(text, model, source_name); });
+  return yml::guarded(source_name, [&] { return readMotionPlanRequest(text, &model, source_name); });
+}
+
+MotionPlanRequest parseMotionPlanRequest(const std::string& text, const std::string& source_name) {
+  return yml::guarded(source_name,
+                      [&] { return readMotionPlanRequest(text, nullptr, source_name); });
+}
+
+MotionPlanRequest loadMotionPlanRequest(const std::string& path) {
+  return parseMotionPlanRequest(readTextFile(path), path);
 }
 
 MotionPlanRequest loadMotionPlanRequest(const std::string& path, const KinematicModel& model) {

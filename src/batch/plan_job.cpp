@@ -27,6 +27,7 @@
 #include "cyclik/batch/plan_batch.hpp"
 #include "cyclik/collision/collision_world.hpp"
 #include "cyclik/collision/moveit_scene.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/collision/sphere_model.hpp"
 #include "cyclik/kinematics/error.hpp"
 #include "cyclik/kinematics/format.hpp"
@@ -169,8 +170,10 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 // ---- the job ----
 
-struct LoadedRobot {
-  std::shared_ptr<const CollisionModel> model;
+/// A robot as one or more problems plan it: its group (or chain), the joints not planned held at
+/// the values of the problems' start states.
+struct PlanModel {
+  LoadedRobot robot;
   std::shared_ptr<const SphereModel> spheres;  // for "tiered"
 };
 
@@ -214,27 +217,7 @@ class PlanJob : public Job {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const bool tiered =
         std::find(options_.tiers.begin(), options_.tiers.end(), "tiered") != options_.tiers.end();
-    for (const PlanRobot& r : set_.robots) {
-      LoadedRobot loaded;
-      const KinematicModel kinematics = loadUrdfModel(r.urdf, r.chain);
-      UrdfGeometryOptions geometry;
-      geometry.package_dirs = r.package_dirs;
-      const CollisionModel model = loadCollisionModel(r.urdf, kinematics, geometry);
-      AllowedCollisionMatrix acm;
-      if (!r.srdf.empty()) {
-        acm = loadSrdfAllowedCollisions(model, r.srdf);
-      } else {
-        // Sampled as PlanningSetup samples it (PlanningOptions' acm_samples, acm_rng_seed).
-        const PlanningOptions defaults;
-        Rng rng(defaults.acm_rng_seed);
-        AcmGenerationOptions generation;
-        generation.samples = defaults.acm_samples;
-        acm = generateAllowedCollisionMatrix(model, rng, generation);
-      }
-      loaded.model = std::make_shared<const CollisionModel>(model.withAllowedCollisions(acm));
-      if (tiered) loaded.spheres = std::make_shared<const SphereModel>(*loaded.model);
-      robots_.push_back(std::move(loaded));
-    }
+    loadModels(tiered);
     fingerprint_ = makeFingerprint();
   }
 
@@ -265,7 +248,11 @@ class PlanJob : public Job {
   }
   const PlanProblemSet& set() const { return set_; }
   const PlanJobOptions& options() const { return options_; }
-  const LoadedRobot& robot(int index) const { return robots_[static_cast<size_t>(index)]; }
+  /// The model problem `index` plans on.
+  const PlanModel& modelOf(std::int64_t index) const {
+    return models_[static_cast<size_t>(model_of_[static_cast<size_t>(index)])];
+  }
+  std::vector<std::string> notes() const override { return notes_; }
 
  private:
   void checkOptions() const {
@@ -307,6 +294,72 @@ class PlanJob : public Job {
     }
   }
 
+  /// The RobotDescription of robot `r` for `group` (empty: its chain) holding `held`.
+  static RobotDescription describe(const PlanRobot& r, const std::string& group,
+                                   const std::map<std::string, double>& held) {
+    RobotDescription d;
+    d.urdf = r.urdf;
+    d.srdf = r.srdf;
+    d.group = group;
+    if (group.empty()) {
+      d.base_link = r.chain.base_link;
+      d.tip_link = r.chain.tip_link;
+    }
+    d.package_dirs = r.package_dirs;
+    d.joint_values = r.joint_values;
+    for (const auto& h : held) d.joint_values[h.first] = h.second;
+    // Sampled as PlanningSetup samples it (PlanningOptions' acm_samples, acm_rng_seed).
+    const PlanningOptions defaults;
+    d.acm_samples = defaults.acm_samples;
+    d.acm_rng_seed = defaults.acm_rng_seed;
+    return d;
+  }
+
+  /// One model per robot, group and held values the problems ask for (a request's group_name
+  /// where the robot names none, its start state's values of the joints not planned).
+  void loadModels(bool tiered) {
+    std::map<std::string, int> index_of;  // by robot, group and held values
+    const auto modelFor = [&](int robot, const std::string& group,
+                              const std::map<std::string, double>& held) {
+      std::string key = std::to_string(robot) + "\n" + group;
+      for (const auto& h : held) key += "\n" + h.first + "=" + formatNumber(h.second);
+      const auto found = index_of.find(key);
+      if (found != index_of.end()) return found->second;
+      const PlanRobot& r = set_.robots[static_cast<size_t>(robot)];
+      PlanModel m;
+      m.robot = loadRobot(describe(r, group, held));
+      if (tiered) m.spheres = std::make_shared<const SphereModel>(*m.robot.model);
+      for (const std::string& w : m.robot.warnings) {
+        if (std::find(notes_.begin(), notes_.end(), w) == notes_.end()) notes_.push_back(w);
+      }
+      models_.push_back(std::move(m));
+      index_of[key] = static_cast<int>(models_.size()) - 1;
+      return index_of[key];
+    };
+    for (const PlanProblem& p : set_.problems) {
+      const PlanRobot& r = set_.robots[static_cast<size_t>(p.robot)];
+      std::string group = r.group;
+      planners::MotionPlanRequest request;
+      if (!p.request.empty()) {
+        try {
+          request = planners::loadMotionPlanRequest(p.request);
+        } catch (const Error& e) {
+          throw Error(e.file(), "problem " + inQuotes(p.id) +
+                                    (e.element().empty() ? "" : ", " + e.element()),
+                      e.message(), e.hint());
+        }
+        const bool chain_given = !r.chain.base_link.empty() || !r.chain.tip_link.empty();
+        if (group.empty() && !chain_given && !r.srdf.empty()) group = request.group_name;
+      }
+      const int plain = modelFor(p.robot, group, {});
+      std::vector<std::string> ignored;
+      const std::map<std::string, double> held =
+          heldValuesOf(models_[static_cast<size_t>(plain)].robot, request.start_names,
+                       request.start_positions, &ignored);
+      model_of_.push_back(held.empty() ? plain : modelFor(p.robot, group, held));
+    }
+  }
+
   std::string makeFingerprint() const {
     const PlanJobOptions& o = options_;
     std::string f = "plan\ncyclik " CYCLIK_VERSION "\n";
@@ -327,7 +380,7 @@ class PlanJob : public Job {
     };
     for (const PlanRobot& r : set_.robots) {
       f += "robot " + digest(r.urdf) + " " + (r.srdf.empty() ? "-" : digest(r.srdf)) + " " +
-           r.chain.base_link + " " + r.chain.tip_link + "\n";
+           r.chain.base_link + " " + r.chain.tip_link + " " + r.group + "\n";
     }
     for (const PlanProblem& p : set_.problems) {
       f += "problem " + p.id + " " + p.group + " " + std::to_string(p.robot) + " " +
@@ -351,7 +404,9 @@ class PlanJob : public Job {
 
   PlanProblemSet set_;
   PlanJobOptions options_;
-  std::vector<LoadedRobot> robots_;
+  std::vector<PlanModel> models_;
+  std::vector<int> model_of_;  // per problem, into models_
+  std::vector<std::string> notes_;
   std::string fingerprint_;
 };
 
@@ -371,17 +426,15 @@ ChunkBytes PlanWorker::run(std::int64_t index) {
 void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
   const PlanProblem& problem = job_.set().problems[static_cast<size_t>(index)];
   const PlanJobOptions& o = job_.options();
-  const LoadedRobot& robot = job_.robot(problem.robot);
-  const KinematicModel& kinematics = robot.model->kinematics();
+  const PlanModel& robot = job_.modelOf(index);
+  const KinematicModel& kinematics = robot.robot.model->kinematics();
   CollisionWorld world;
   VectorXd start = problem.start;
   std::optional<VectorXd> goal_q = problem.goal_q;
   try {
     if (!problem.scene.empty()) {
       if (endsWith(problem.scene, ".yaml") || endsWith(problem.scene, ".yml")) {
-        MoveItSceneOptions scene_options;
-        scene_options.mesh_dir = meshDir();
-        world = loadMoveItScene(problem.scene, scene_options).world;
+        world = loadMoveItScene(problem.scene, robot.robot.sceneOptions(meshDir())).world;
       } else {
         SceneOptions scene_options;
         scene_options.package_dirs = job_.set().robots[static_cast<size_t>(problem.robot)].package_dirs;
@@ -415,7 +468,7 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
   // A Cartesian goal is reached within goal_tolerance per axis: the check allows the norm.
   check.position_tolerance = std::max(check.position_tolerance, 2.0 * o.goal_tolerance);
   check.orientation_tolerance = std::max(check.orientation_tolerance, 2.0 * o.goal_tolerance);
-  planners::PathChecker checker(*robot.model, world, check);
+  planners::PathChecker checker(*robot.robot.model, world, check);
   const double time_limit = problem.time_limit > 0.0 ? problem.time_limit : o.time_limit;
   const std::uint32_t planner_seed = static_cast<std::uint32_t>(runSeed(o.seed, index, 0));
 
@@ -444,9 +497,9 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
         if (kind == PlanGoalKind::kCartesian) {
           planners::CartesianGoal goal = planners::CartesianGoal::pose(X_BG);
           goal.tolerance.setConstant(o.goal_tolerance);
-          setup = std::make_unique<PlanningSetup>(robot.model, world, goal, start, options);
+          setup = std::make_unique<PlanningSetup>(robot.robot.model, world, goal, start, options);
         } else {
-          setup = std::make_unique<PlanningSetup>(robot.model, world,
+          setup = std::make_unique<PlanningSetup>(robot.robot.model, world,
                                                   planners::JointGoal{*goal_q, 1e-6}, start, options);
         }
       } catch (const std::invalid_argument& e) {
@@ -546,7 +599,7 @@ void PlanJob::assemble(const ChunkReader& chunks, const std::string& path) const
                     tier.c_str(), goalKindName(r.goal));
       path_file = paths_name + "/" + name;
       writeTextFile(paths_dir + "/" + name,
-                    planners::formatPathCsv(robots_[static_cast<size_t>(p.robot)].model->kinematics(),
+                    planners::formatPathCsv(modelOf(r.problem).robot.model->kinematics(),
                                             r.path));
     }
     csv += std::to_string(r.problem) + "," + csvField(p.id) + "," + csvField(p.group) + "," + tier +

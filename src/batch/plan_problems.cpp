@@ -58,7 +58,8 @@ int robotIndex(std::vector<PlanRobot>& robots, const PlanRobot& robot) {
     const PlanRobot& r = robots[i];
     if (r.urdf == robot.urdf && r.srdf == robot.srdf && r.chain.base_link == robot.chain.base_link &&
         r.chain.tip_link == robot.chain.tip_link && r.chain.length == robot.chain.length &&
-        r.package_dirs == robot.package_dirs) {
+        r.package_dirs == robot.package_dirs && r.group == robot.group &&
+        r.joint_values == robot.joint_values) {
       return static_cast<int>(i);
     }
   }

@@ -335,6 +335,7 @@ int runBatchKinds(const std::string& program, const std::vector<std::string>& ar
   BatchRunOptions options;
   const std::unique_ptr<batch::Job> job = kind->factory(rest, &options);
   if (!job) return 0;  // --help
+  printWarnings(name, job->notes());
   if (options.dry_run) {
     printDryRun(name, *job, options);
     return 0;

@@ -472,6 +472,7 @@ int runOnRanks(const std::string& program, const BatchKind& kind,
                              mpi.rank != 0 ? "rank " + std::to_string(mpi.rank) + ": " : "");
     }
   } else if (job) {
+    if (mpi.rank == 0) printWarnings(program, job->notes());
     // The same job everywhere: rank 0's fingerprint against each rank's.
     const std::string fingerprint = job->fingerprint();
     long long length = static_cast<long long>(fingerprint.size());

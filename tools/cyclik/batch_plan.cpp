@@ -30,8 +30,12 @@ std::unique_ptr<batch::Job> planJobFromArgs(const std::vector<std::string>& args
       .option("--list", "FILE.json", "a JSON list of problems", &list)
       .option("--urdf", "FILE", "the robot of the MBM folders (default: the folder's .urdf)",
               &robot.urdf)
-      .option("--srdf", "FILE", "its SRDF (allowed collisions; default: the folder's .srdf)",
+      .option("--srdf", "FILE",
+              "its SRDF (planning groups, world frame, allowed collisions; default: the "
+              "folder's .srdf)",
               &robot.srdf)
+      .option("--group", "NAME",
+              "the SRDF planning group (default: each request's group_name)", &robot.group)
       .option("--first", "N", "only the first N problems of each MBM folder (0: all)", &first)
       .option("--time-limit", "S", "planning time limit per run (s)", &options.time_limit)
       .repeated("--tier", "T",

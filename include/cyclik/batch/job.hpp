@@ -54,6 +54,9 @@ class Job {
   /// @throws cyclik::Error naming `path` when it cannot be written, or naming the chunk whose
   /// result does not decode.
   virtual void assemble(const ChunkReader& chunks, const std::string& path) const = 0;
+  /// What the job's inputs left out or changed (SRDF pairs of links a URDF lacks, a sampled
+  /// allowed-collision matrix), one sentence each, for the tool to print once.
+  virtual std::vector<std::string> notes() const { return {}; }
 };
 
 }  // namespace cyclik::batch

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,8 +33,14 @@ struct PlanRobot {
   /// The SRDF whose disable_collisions pairs are the allowed-collision matrix; empty: the
   /// matrix is sampled (2000 configurations, seed 1) as PlanningSetup does from files.
   std::string srdf;
-  UrdfChain chain;   ///< the planning chain (its tip is the tool of Cartesian goals)
-  std::vector<std::string> package_dirs;  ///< for package:// URIs of the robot and the scenes
+  /// The SRDF planning group (one chain; its tip is the tool of Cartesian goals); empty: each
+  /// request's group_name when there is an SRDF and no chain is given, else `chain`.
+  std::string group;
+  UrdfChain chain;   ///< the planning chain when there is no group
+  /// For package:// URIs of the robot and the scenes; empty: the URDF's folder and its parent.
+  std::vector<std::string> package_dirs;
+  /// Values of joints that are not planned (a request's start state overrides them).
+  std::map<std::string, double> joint_values;
 };
 
 /// One planning problem.

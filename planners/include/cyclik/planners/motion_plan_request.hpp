@@ -18,6 +18,7 @@
 /// second YAML document, an alias, nesting deeper than 64 lists and maps are errors.
 
 #include <string>
+#include <vector>
 
 #include "cyclik/kinematics/kinematic_model.hpp"
 #include "cyclik/kinematics/types.hpp"
@@ -30,6 +31,10 @@ struct MotionPlanRequest {
   VectorXd start;          ///< start_state.joint_state, in the model's variable order
   VectorXd goal;           ///< goal_constraints[0].joint_constraints, in the same order
   double allowed_planning_time = 0.0;  ///< s, `allowed_planning_time` (0 if absent)
+  /// start_state.joint_state as given, every joint (the other groups', the fingers'): what
+  /// heldValuesOf() (cyclik/collision/robot_loader.hpp) holds the joints that are not planned at.
+  std::vector<std::string> start_names;
+  std::vector<double> start_positions;
 };
 
 /// Reads a MotionPlanRequest YAML file for `model`.
@@ -40,5 +45,12 @@ MotionPlanRequest loadMotionPlanRequest(const std::string& path, const Kinematic
 /// The same from text.
 MotionPlanRequest parseMotionPlanRequest(const std::string& text, const KinematicModel& model,
                                          const std::string& source_name = "<string>");
+
+/// The request read for no model yet (its group_name, to load the robot by): the same checks,
+/// `start` and `goal` empty, `start_names` and `start_positions` as given.
+MotionPlanRequest loadMotionPlanRequest(const std::string& path);
+/// The same from text.
+MotionPlanRequest parseMotionPlanRequest(const std::string& text,
+                                         const std::string& source_name);
 
 }  // namespace cyclik::planners
