@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -12,7 +14,9 @@
 #include <vector>
 
 #include "cyclik/batch/plan_batch.hpp"
+#include "collision/reference_check.hpp"
 #include "cyclik/collision/moveit_scene.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/planners/motion_plan_request.hpp"
 #include "cyclik/planners/path_check.hpp"
@@ -213,6 +217,75 @@ TEST_F(PlanJobMbm, TheFingerprintFollowsTheInputsAndOptions) {
   options.seed = 1;
   const auto more = batch::makePlanJob(batch::loadMbmProblems({folder_}, panda(), 4), options);
   EXPECT_NE(more->fingerprint(), job_->fingerprint());
+}
+
+// The stock MBM Fetch files, unchanged (no chain, no package directory): each request's group
+// (arm_with_torso), the scene in base_link, the SRDF's pairs of links the URDF lacks skipped and
+// said. Every solved path is re-checked independently with the whole robot (the mobile base and
+// the fixed torso included) in the scene's frame: its states, and its motions at 10x finer steps.
+TEST(PlanJobStockFetch, PlansTheRequestsGroupWithTheWholeRobot) {
+  const std::string dir = std::string(CYCLIK_ROBOTS_DIR) + "/mbm_fetch";
+  const test::MbmProblems files(dir, "fetch");
+  const std::string folder =
+      std::filesystem::path(files.request("table_pick", 1)).parent_path().string();
+  batch::PlanRobot robot;
+  robot.urdf = dir + "/fetch.urdf";
+  robot.srdf = dir + "/fetch.srdf";
+  batch::PlanJobOptions options;
+  options.time_limit = 5.0;
+  options.simplify_time = 0.0;
+  options.goals = {batch::PlanGoalKind::kJoint};
+  const std::unique_ptr<batch::Job> job =
+      batch::makePlanJob(batch::loadMbmProblems({folder}, robot, 2), options);
+  const std::vector<std::string> notes = job->notes();
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("87 of 162"), std::string::npos) << notes[0];
+  const test::ScratchDir out("plan_fetch");
+  const std::string csv = out.file("runs.csv");
+  test::assembleFrom(*job, test::runChunks(*job), csv);
+  const auto rows = test::readCsv(csv);
+  ASSERT_EQ(rows.size(), 3u);
+
+  RobotDescription description;
+  description.urdf = robot.urdf;
+  description.srdf = robot.srdf;
+  description.group = "arm_with_torso";
+  const LoadedRobot loaded = loadRobot(description);
+  const CollisionModel& model = *loaded.model;
+  const KinematicModel& kinematics = model.kinematics();
+  ASSERT_EQ(kinematics.nq(), 8);
+  UrdfGeometryOptions geometry_options;
+  geometry_options.package_dirs = {dir};
+  const RobotGeometry geometry = loadUrdfGeometry(robot.urdf, kinematics, geometry_options);
+  ASSERT_GE(model.findLink("base_link"), 0);
+  int solved = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string>& row = rows[i];
+    if (row[6] != "1") continue;
+    ++solved;
+    EXPECT_EQ(row[7], "1") << row[16];
+    const std::vector<VectorXd> path = viewer::loadPathCsv(out.file(row[15]), kinematics);
+    const int problem = std::stoi(row[0]);
+    const MoveItScene scene =
+        loadMoveItScene(files.scene("table_pick", problem + 1), loaded.sceneOptions());
+    ASSERT_GT(scene.world.size(), 0);
+    test::ReferenceCheck reference(model, geometry, scene.world, [&](int a, int b) {
+      return model.allowedCollisions().allowed(a, b);
+    });
+    for (size_t k = 0; k < path.size(); ++k) {
+      ASSERT_TRUE(withinLimits(kinematics, path[k])) << row[1] << " state " << k;
+      ASSERT_FALSE(reference.inCollision(model, path[k])) << row[1] << " state " << k;
+      if (k == 0) continue;
+      // 10x finer than the motion checks' resolution (0.01 m of robot motion per step).
+      const double step = (path[k] - path[k - 1]).norm();
+      const int n = std::max(1, static_cast<int>(std::ceil(step / 0.002)));
+      for (int j = 1; j < n; ++j) {
+        const VectorXd q = path[k - 1] + (path[k] - path[k - 1]) * (double(j) / n);
+        ASSERT_FALSE(reference.inCollision(model, q)) << row[1] << " motion " << k << " step " << j;
+      }
+    }
+  }
+  EXPECT_GE(solved, 1);
 }
 
 TEST(PlanJobMbmFolders, BadFoldersAreNamed) {

@@ -38,7 +38,12 @@ class ReferenceCheck {
   /// allowed_links are honoured.
   ReferenceCheck(const CollisionModel& model, const RobotGeometry& description,
                  const CollisionWorld& world, std::function<bool(int, int)> skip)
-      : model_(model.kinematics()), data_(model.kinematics()), world_(world) {
+      : model_(model.kinematics()),
+        data_(model.kinematics()),
+        world_(world),
+        X_WB_(description.X_WB),
+        X_WN_(description.X_WN),
+        anchor_frame_(description.anchor_frame) {
     for (const RobotShape& s : model.shapes()) {
       const std::string& name = model.link(s.link).name;
       const LinkGeometry* link = nullptr;
@@ -168,12 +173,15 @@ class ReferenceCheck {
     return best;
   }
 
-  /// X_BG of every shape at q, computed from the description.
+  /// X_WG of every shape at q in the URDF root's frame W, computed from the description: the
+  /// base B at X_WB (or, anchored, at X_WN X_BN(q)^-1).
   void place(const VectorXd& q) {
     forwardKinematics(model_, data_, q);
+    const Isometry3d X_WB =
+        anchor_frame_ >= 0 ? X_WN_ * framePlacement(model_, data_, anchor_frame_).inverse() : X_WB_;
     for (size_t i = 0; i < shapes_.size(); ++i) {
       const LinkGeometry& link = *shapes_[i].description;
-      Isometry3d X = framePlacement(model_, data_, link.frame);
+      Isometry3d X = X_WB * framePlacement(model_, data_, link.frame);
       for (const BranchJoint& b : link.branch) {
         const double value =
             b.actuator >= 0 ? b.multiplier * data_.theta[b.actuator] + b.offset : b.value;
@@ -223,6 +231,8 @@ class ReferenceCheck {
   const KinematicModel& model_;
   KinematicData data_;
   CollisionWorld world_;  // a copy (the geometry is shared)
+  Isometry3d X_WB_, X_WN_;
+  int anchor_frame_ = -1;
   std::vector<Shape> shapes_;
   std::vector<bool> skip_;
   int num_links_ = 0;

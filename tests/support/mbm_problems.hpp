@@ -21,9 +21,10 @@ inline constexpr int kMbmProblemsPerScenario = 100;
 
 class MbmProblems {
  public:
-  /// Unpacks `<mbm_dir>/panda_problems.tar.bz2`. @throws std::runtime_error if tar fails.
-  explicit MbmProblems(const std::string& mbm_dir) : dir_("mbm_problems") {
-    const std::string command = "tar -xjf '" + mbm_dir + "/panda_problems.tar.bz2' -C '" +
+  /// Unpacks `<mbm_dir>/<robot>_problems.tar.bz2`. @throws std::runtime_error if tar fails.
+  explicit MbmProblems(const std::string& mbm_dir, const std::string& robot = "panda")
+      : robot_(robot), dir_("mbm_problems") {
+    const std::string command = "tar -xjf '" + mbm_dir + "/" + robot + "_problems.tar.bz2' -C '" +
                                 dir_.path().string() + "'";
     if (std::system(command.c_str()) != 0) {
       throw std::runtime_error("cannot unpack the MBM problems: '" + command + "' failed");
@@ -40,9 +41,10 @@ class MbmProblems {
   std::string file(const std::string& scenario, const char* kind, int index) const {
     char name[32];
     std::snprintf(name, sizeof name, "%s%04d.yaml", kind, index);
-    return dir_.file("problems/" + scenario + "_panda/" + name);
+    return dir_.file("problems/" + scenario + "_" + robot_ + "/" + name);
   }
 
+  std::string robot_;
   ScratchDir dir_;
 };
 
