@@ -15,6 +15,7 @@
 #include "cyclik/collision/collision.hpp"
 #include "cyclik/collision/collision_free_ik.hpp"
 #include "cyclik/collision/collision_world.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
 #include "cyclik/urdf/urdf_collision.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
@@ -23,9 +24,8 @@ namespace cyclik::tool {
 namespace {
 
 struct CheckArguments {
-  std::string urdf, scene, acm, save_acm;
-  UrdfChain chain;
-  std::vector<std::string> package_dirs;
+  RobotArguments robot;
+  std::string scene, acm, save_acm;
   int samples = 10000;
   std::vector<double> q, ik;
   std::uint64_t seed = 1;
@@ -53,26 +53,23 @@ void report(const CollisionModel& model, CollisionData& data, const VectorXd& q)
   }
 }
 
-AllowedCollisionMatrix allowedCollisions(const CheckArguments& a, const CollisionModel& loaded) {
-  AllowedCollisionMatrix acm;
-  if (!a.acm.empty()) {
-    acm = loadAllowedCollisionMatrix(a.acm, loaded);
+void reportMatrix(const CheckArguments& a, const CollisionModel& model) {
+  const AllowedCollisionMatrix& acm = model.allowedCollisions();
+  if (!a.robot.srdf.empty()) {
+    std::printf("allowed-collision matrix from %s%s\n", a.robot.srdf.c_str(),
+                a.acm.empty() ? "" : (" and " + a.acm).c_str());
+  } else if (!a.acm.empty()) {
     std::printf("allowed-collision matrix from %s\n", a.acm.c_str());
   } else {
-    Rng rng(a.seed);
-    AcmGenerationOptions options;
-    options.samples = a.samples;
-    acm = generateAllowedCollisionMatrix(loaded, rng, options);
     std::printf("allowed-collision matrix sampled from %d configurations\n", a.samples);
   }
   std::printf("  allowed pairs: %d adjacent, %d always, %d never, %d user\n",
               acm.count(AllowedReason::kAdjacent), acm.count(AllowedReason::kAlways),
               acm.count(AllowedReason::kNever), acm.count(AllowedReason::kUser));
   if (!a.save_acm.empty()) {
-    saveAllowedCollisionMatrix(acm, loaded.robotName(), a.save_acm);
+    saveAllowedCollisionMatrix(acm, model.robotName(), a.save_acm);
     std::printf("  written to %s\n", a.save_acm.c_str());
   }
-  return acm;
 }
 
 /// Collision-free IK for the --ik goal from q; reports the solution.
@@ -108,42 +105,49 @@ int runCheck(const std::vector<std::string>& args) {
               "clearances; with --ik, collision-free IK from it. The scene file format is in\n"
               "include/cyclik/collision/collision_world.hpp, the matrix file format in\n"
               "include/cyclik/collision/allowed_collision_matrix.hpp.");
-  p.positional("ROBOT.urdf", "the robot", &a.urdf)
+  p.positional("ROBOT.urdf", "the robot", &a.robot.urdf)
       .numbers("--q", "Q1 ... Qn", "the configuration (default: 0 moved into the limits)", &a.q)
-      .option("--scene", "FILE", "obstacles (JSON scene file)", &a.scene)
-      .option("--acm", "FILE", "read the allowed-collision matrix instead of sampling it", &a.acm)
-      .option("--samples", "N", "configurations sampled for the matrix", &a.samples)
+      .option("--scene", "FILE",
+              "obstacles: a MoveIt PlanningScene (.yaml) in the robot's world frame, or a JSON "
+              "scene file",
+              &a.scene)
+      .option("--acm", "FILE",
+              "allowed pairs to add to the adjacent (and the SRDF's) pairs instead of sampling",
+              &a.acm)
+      .option("--samples", "N", "configurations sampled for the matrix (without an SRDF)",
+              &a.samples)
       .option("--save-acm", "FILE", "write the matrix", &a.save_acm)
       .numbers("--ik", "X Y Z [ROLL PITCH YAW]",
-               "collision-free IK for the tool (m, degrees; position only\n"
-               "without the angles), starting from q",
+               "collision-free IK for the tool (m, degrees, in the chain's base frame; position\n"
+               "only without the angles), starting from q",
                &a.ik, {3, 6})
       .option("--seed", "N", "seed of the matrix sampling and the IK restarts", &a.seed);
-  robotOptions(p, &a.chain, &a.package_dirs);
+  wholeRobotOptions(p, &a.robot);
   if (!p.parse(args)) return 0;
   if (a.samples < 1) throw p.error("--samples must be at least 1");
 
-  const KinematicModel kinematics = loadUrdfModel(a.urdf, a.chain);
+  const LoadedRobot robot = loadRobotOf(p, a.robot, a.acm, a.samples, a.seed);
+  const CollisionModel& model = *robot.model;
+  const KinematicModel& kinematics = model.kinematics();
   VectorXd q = VectorXd::Zero(kinematics.nq());
   if (p.given("--q")) q = configuration(p, "--q", a.q, kinematics);
-  UrdfGeometryOptions geometry;
-  geometry.package_dirs = a.package_dirs;
-  const CollisionModel loaded = loadCollisionModel(a.urdf, kinematics, geometry);
-  std::printf("%s: %zu links with geometry, %zu shapes, %d mesh files\n",
-              loaded.robotName().c_str(), loaded.links().size(), loaded.shapes().size(),
-              loaded.numMeshes());
-  const CollisionModel model = loaded.withAllowedCollisions(allowedCollisions(a, loaded));
+  reportMatrix(a, model);
   CollisionWorld world;
   if (!a.scene.empty()) {
-    SceneOptions options;
-    options.package_dirs = a.package_dirs;
-    world = loadScene(a.scene, options);
+    world = loadWorldOf(a.scene, robot, a.robot.package_dirs, "");
     std::printf("scene %s: %d obstacles\n", a.scene.c_str(), world.size());
   }
   CollisionData data(model, world);
-  for (int i = 0; i < kinematics.nq(); ++i) {
-    if (kinematics.variable(i).bounded()) {
-      q[i] = std::min(std::max(q[i], kinematics.lowerLimits()[i]), kinematics.upperLimits()[i]);
+  if (p.given("--q")) {
+    for (const LimitAdjustment& moved :
+         moveIntoLimits(kinematics, q, "--q", kLimitTolerance)) {
+      std::printf("--q: %s\n", describe(kinematics, moved).c_str());
+    }
+  } else {
+    for (int i = 0; i < kinematics.nq(); ++i) {
+      if (kinematics.variable(i).bounded()) {
+        q[i] = std::min(std::max(q[i], kinematics.lowerLimits()[i]), kinematics.upperLimits()[i]);
+      }
     }
   }
   report(model, data, q);

@@ -3,10 +3,13 @@
 /// What the `cyclik` tool's subcommands share: the signature of a subcommand (one file each,
 /// listed in the table of main.cpp) and the reading of poses and configurations from numbers.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "args.hpp"
+#include "cyclik/collision/collision_world.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/kinematic_model.hpp"
 #include "cyclik/urdf/urdf_loader.hpp"
 
@@ -27,6 +30,33 @@ struct Command {
 /// Declares --base and --tip (the chain of the URDF) and, unless `package_dirs` is null,
 /// --package-dir.
 void robotOptions(ArgParser& parser, UrdfChain* chain, std::vector<std::string>* package_dirs);
+
+/// What the commands that check collisions take of a robot beside its URDF.
+struct RobotArguments {
+  std::string urdf;
+  std::string srdf, group;
+  UrdfChain chain;
+  std::vector<std::string> package_dirs, hold, exclude;
+  bool strict_srdf = false;
+};
+
+/// Declares --srdf, --group, --hold JOINT=VALUE, --exclude-link, --strict-srdf and
+/// robotOptions().
+void wholeRobotOptions(ArgParser& parser, RobotArguments* robot);
+
+/// The robot of the arguments (loadRobot()), the matrix from `acm_file` or sampled with
+/// `samples` configurations from `seed` when there is no SRDF. Prints what it loaded: the
+/// group or chain, the world frame, the held joints at their values, the links, the warnings.
+/// @throws UsageError (of `parser`) for a --hold that is not JOINT=VALUE, --group without
+/// --srdf, or --group with --base or --tip.
+LoadedRobot loadRobotOf(const ArgParser& parser, const RobotArguments& robot,
+                        const std::string& acm_file, int samples, std::uint64_t seed);
+
+/// The obstacles of `path`: a MoveIt PlanningScene (.yaml, .yml) in the robot's frames, or a
+/// JSON scene file (mesh URIs relative to it or in `package_dirs`).
+CollisionWorld loadWorldOf(const std::string& path, const LoadedRobot& robot,
+                           const std::vector<std::string>& package_dirs,
+                           const std::string& mesh_dir);
 
 /// The pose of X Y Z [ROLL PITCH YAW] (m, degrees; URDF convention R = Rz(yaw) Ry(pitch)
 /// Rx(roll)); from 3 numbers, the identity rotation.
