@@ -18,6 +18,8 @@
 #include "cyclik/collision/allowed_collision_matrix.hpp"
 #include "cyclik/collision/collision.hpp"
 #include "cyclik/collision/collision_data.hpp"
+#include "cyclik/collision/moveit_scene.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/error.hpp"
 #include "cyclik/kinematics/format.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
@@ -27,20 +29,34 @@
 namespace cyclik::planners {
 namespace {
 
-std::shared_ptr<const CollisionModel> loadModel(const std::string& urdf,
-                                                const PlanningOptions& options) {
-  const KinematicModel kinematics = loadUrdfModel(urdf, options.chain);
-  const CollisionModel loaded = loadCollisionModel(urdf, kinematics, options.geometry);
-  AllowedCollisionMatrix acm;
-  if (!options.acm_file.empty()) {
-    acm = loadAllowedCollisionMatrix(options.acm_file, loaded);
-  } else {
-    Rng rng(options.acm_rng_seed);
-    AcmGenerationOptions generation;
-    generation.samples = options.acm_samples;
-    acm = generateAllowedCollisionMatrix(loaded, rng, generation);
-  }
-  return std::make_shared<const CollisionModel>(loaded.withAllowedCollisions(acm));
+/// The robot of the options, through loadRobot() (the one way in from files).
+LoadedRobot loadModel(const std::string& urdf, const PlanningOptions& options) {
+  RobotDescription d;
+  d.urdf = urdf;
+  d.srdf = options.srdf;
+  d.group = options.group;
+  d.base_link = options.chain.base_link;
+  d.tip_link = options.chain.tip_link;
+  d.package_dirs = options.geometry.package_dirs;
+  d.joint_values = options.geometry.joint_values;
+  d.excluded_links = options.geometry.excluded_links;
+  d.strict_srdf = options.strict_srdf;
+  d.acm_file = options.acm_file;
+  d.acm_samples = options.acm_samples;
+  d.acm_rng_seed = options.acm_rng_seed;
+  return loadRobot(d);
+}
+
+/// The obstacles of a scene file: a MoveIt PlanningScene (.yaml, .yml) in the robot's frames,
+/// else a JSON scene file.
+CollisionWorld loadWorld(const std::string& path, const LoadedRobot& robot,
+                         const SceneOptions& options) {
+  const auto ends = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends(".yaml") || ends(".yml")) return loadMoveItScene(path, robot.sceneOptions()).world;
+  return loadScene(path, options);
 }
 
 /// `seconds` as a time budget handed to OMPL, which adds it to ompl::time::now() in
@@ -105,8 +121,11 @@ std::vector<VectorXd> goalStatesOf(const ompl::base::Goal* goal, const ompl::bas
 PlanningSetup::PlanningSetup(const std::string& urdf_path, const std::string& scene_path,
                              const CartesianGoal& goal, const Eigen::Ref<const VectorXd>& start,
                              const PlanningOptions& options)
-    : options_(options), model_(loadModel(urdf_path, options)) {
-  if (!scene_path.empty()) world_ = loadScene(scene_path, options.scene);
+    : options_(options) {
+  const LoadedRobot robot = loadModel(urdf_path, options);
+  model_ = robot.model;
+  warnings_ = robot.warnings;
+  if (!scene_path.empty()) world_ = loadWorld(scene_path, robot, options.scene);
   goal.validate();
   cartesian_goal_ = goal;
   build(start);
@@ -126,8 +145,11 @@ PlanningSetup::PlanningSetup(std::shared_ptr<const CollisionModel> model,
 PlanningSetup::PlanningSetup(const std::string& urdf_path, const std::string& scene_path,
                              const JointGoal& goal, const Eigen::Ref<const VectorXd>& start,
                              const PlanningOptions& options)
-    : options_(options), model_(loadModel(urdf_path, options)), joint_goal_(goal) {
-  if (!scene_path.empty()) world_ = loadScene(scene_path, options.scene);
+    : options_(options), joint_goal_(goal) {
+  const LoadedRobot robot = loadModel(urdf_path, options);
+  model_ = robot.model;
+  warnings_ = robot.warnings;
+  if (!scene_path.empty()) world_ = loadWorld(scene_path, robot, options.scene);
   build(start);
 }
 

@@ -8,6 +8,7 @@ cyclik_add_test(cyclik_planners_test
     motion_plan_request_test.cpp
     planning_goals_test.cpp
     path_simplifier_test.cpp
+    whole_robot_planning_test.cpp
   LIBRARIES cyclik::planners)
 target_compile_definitions(cyclik_planners_test PRIVATE
   CYCLIK_DEMO_DATA_DIR="${PROJECT_SOURCE_DIR}/demos/data")

@@ -45,11 +45,20 @@ enum class Simplification {
 
 /// Options of PlanningSetup.
 struct PlanningOptions {
-  UrdfChain chain;                 ///< which chain of the URDF plans
-  UrdfGeometryOptions geometry;    ///< mesh lookup of the robot (package dirs)
-  SceneOptions scene;              ///< mesh lookup of the scene
-  /// Allowed-collision matrix: read from this file (format of allowed_collision_matrix.hpp),
-  /// or, when empty, sampled with acm_samples configurations from acm_rng_seed.
+  /// From files, the robot is loaded by loadRobot() (cyclik/collision/robot_loader.hpp): the
+  /// whole URDF, the SRDF's group (or `chain`) planned, the other joints held at
+  /// geometry.joint_values.
+  std::string srdf;                ///< the SRDF (groups, world frame, allowed collisions)
+  std::string group;               ///< the SRDF planning group; empty: `chain`
+  bool strict_srdf = false;        ///< refuse SRDF pairs naming links the URDF lacks
+  UrdfChain chain;                 ///< which chain of the URDF plans (without a group)
+  /// Mesh lookup of the robot (package dirs; empty: the URDF's folder and its parent), the
+  /// values of the joints not planned, links left out.
+  UrdfGeometryOptions geometry;
+  SceneOptions scene;              ///< mesh lookup of a JSON scene
+  /// Allowed-collision matrix: the SRDF's pairs, and this file's (format of
+  /// allowed_collision_matrix.hpp) added to them and to the adjacent pairs; with neither,
+  /// sampled with acm_samples configurations from acm_rng_seed.
   std::string acm_file;
   int acm_samples = 2000;
   std::uint64_t acm_rng_seed = 1;
@@ -144,9 +153,10 @@ struct PlanResult {
 /// one plan() reports on: statuses and statistics come from the problem definition's goal.
 class PlanningSetup {
  public:
-  /// Loads the URDF chain and its collision geometry, the allowed-collision matrix, the scene
-  /// (empty path: no obstacles), and sets up the space, the validity checker, the goal and the
-  /// start.
+  /// Loads the robot (loadRobot(): the whole URDF, the group or chain planned, the
+  /// allowed-collision matrix), the scene (a MoveIt PlanningScene .yaml in the robot's frames,
+  /// or a JSON scene file; empty path: no obstacles), and sets up the space, the validity
+  /// checker, the goal and the start. warnings() says what loading left out.
   /// @throws cyclik::Error for files that cannot be loaded (as the loaders do).
   /// @throws std::invalid_argument for a start of the wrong size, not finite, outside the limits
   /// by more than PlanningOptions::limit_tolerance (naming the variable, the value, the limit
@@ -193,6 +203,8 @@ class PlanningSetup {
   const std::optional<JointGoal>& jointGoal() const { return joint_goal_; }
   /// The start, moved into the limits where it was within PlanningOptions::limit_tolerance.
   const VectorXd& start() const { return start_; }
+  /// What loading the robot from files left out or changed (loadRobot()'s warnings).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// The start's and the joint goal's values that were moved onto a limit.
   const std::vector<LimitAdjustment>& startAdjustments() const { return adjustments_; }
   const std::vector<LimitAdjustment>& goalAdjustments() const { return goal_adjustments_; }
@@ -248,6 +260,7 @@ class PlanningSetup {
   std::optional<JointGoal> joint_goal_;
   VectorXd start_;
   std::vector<LimitAdjustment> adjustments_, goal_adjustments_;
+  std::vector<std::string> warnings_;
   std::shared_ptr<unsigned long> sampler_count_;  // samplers made in this run (seeded mode)
   bool new_run_ = true;  // no plan() since the construction or clear()
   std::shared_ptr<JointStateSpace> space_;
