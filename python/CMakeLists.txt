@@ -36,7 +36,7 @@ endif()
 # Split in a few files so that a change recompiles little (pybind11 compiles slowly).
 pybind11_add_module(cyclik_python MODULE NO_EXTRAS
   src/module.cpp src/kinematics.cpp src/collision.cpp src/planners.cpp src/viewer.cpp
-  src/batch.cpp)
+  src/batch.cpp src/robot.cpp)
 target_link_libraries(cyclik_python PRIVATE cyclik::planners cyclik::batch cyclik_viewer
   cyclik_warnings)
 set(CYCLIK_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cyclik)
@@ -68,6 +68,10 @@ if(CYCLIK_BUILD_TESTS)
   # The pytest suite with Debian's interpreter on the build tree's package.
   add_test(NAME cyclik_python_pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set(_cyclik_pytest_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CYCLIK_SOURCE_DIR=${PROJECT_SOURCE_DIR};CYCLIK_VIEWER_PAGE=$<BOOL:${CYCLIK_VIEWER_PAGE}>")
+  if(CYCLIK_BUILD_TOOLS)  # the tool's answers against Python's (test_robot.py)
+    list(APPEND _cyclik_pytest_env "CYCLIK_TOOL=$<TARGET_FILE:cyclik_tool>")
+  endif()
   set_tests_properties(cyclik_python_pytest PROPERTIES TIMEOUT 120
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CYCLIK_SOURCE_DIR=${PROJECT_SOURCE_DIR};CYCLIK_VIEWER_PAGE=$<BOOL:${CYCLIK_VIEWER_PAGE}>")
+    ENVIRONMENT "${_cyclik_pytest_env}")
 endif()

@@ -52,5 +52,6 @@ void bindCollision(py::module_& m);
 void bindPlanners(py::module_& m);
 void bindViewer(py::module_& m);
 void bindBatch(py::module_& m);
+void bindRobot(py::module_& m);
 
 }  // namespace cyclik::python

@@ -107,6 +107,7 @@ PYBIND11_MODULE(_core, m) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   bindKinematics(m);
   bindCollision(m);
+  bindRobot(m);
   bindPlanners(m);
   bindViewer(m);
   bindBatch(m);

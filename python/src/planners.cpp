@@ -3,6 +3,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,6 +96,20 @@ void bindOptions(py::module_& m) {
             o.scene.package_dirs = dirs;
           },
           "directories of ROS packages (robot and scene meshes)")
+      .def_readwrite("srdf", &PlanningOptions::srdf, "the SRDF (groups, world frame, pairs)")
+      .def_readwrite("group", &PlanningOptions::group, "the SRDF planning group to plan")
+      .def_property(
+          "joint_values", [](const PlanningOptions& o) { return o.geometry.joint_values; },
+          [](PlanningOptions& o, const std::map<std::string, double>& v) {
+            o.geometry.joint_values = v;
+          },
+          "values of the joints not planned (rad, m)")
+      .def_property(
+          "excluded_links", [](const PlanningOptions& o) { return o.geometry.excluded_links; },
+          [](PlanningOptions& o, const std::vector<std::string>& v) {
+            o.geometry.excluded_links = v;
+          },
+          "links left out of collision checks")
       .def_readwrite("acm_file", &PlanningOptions::acm_file)
       .def_readwrite("acm_samples", &PlanningOptions::acm_samples)
       .def_readwrite("acm_rng_seed", &PlanningOptions::acm_rng_seed)
@@ -242,6 +257,8 @@ void bindSetup(py::module_& m) {
       .def_property_readonly("joint_goal", &PlanningSetup::jointGoal,
                              "the joint goal (None for a Cartesian goal)")
       .def_property_readonly("start", &PlanningSetup::start)
+      .def_property_readonly("warnings", &PlanningSetup::warnings,
+                             "what loading the robot from files left out or changed")
       .def_property_readonly(
           "goal_configurations",
           [](const PlanningSetup& s) { return rowsOf(s.goalConfigurations(), s.model().nq()); },
