@@ -558,7 +558,9 @@ class SceneReader {
     if (const Json* scale = member(g, "scale")) {
       s.scale = vector3(*scale, element, "mesh scale");
       for (int k = 0; k < 3; ++k) {
-        if (!(s.scale[k] > 0.0)) fail(element, "mesh scale must be positive", *scale);
+        if (!(s.scale[k] != 0.0)) {
+          fail(element, "mesh scale factors must not be zero (a negative one mirrors)", *scale);
+        }
       }
     }
     s.mesh_path = resolveResourceUri(s.mesh_uri, base_dir_, options_.package_dirs, source_,

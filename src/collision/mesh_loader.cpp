@@ -825,8 +825,12 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
       bool valid = true;
       for (unsigned i = 0; i < 3; ++i) valid = valid && face.mIndices[i] < mesh->mNumVertices;
       if (!valid) continue;
-      out.triangles.emplace_back(first + face.mIndices[0], first + face.mIndices[1],
-                                 first + face.mIndices[2]);
+      // A mirroring scale (an odd number of negative factors) turns the triangles inside out:
+      // their winding is reversed so that their normals point out again.
+      const bool mirrored = scale.x() * scale.y() * scale.z() < 0.0;
+      out.triangles.emplace_back(first + face.mIndices[0],
+                                 first + face.mIndices[mirrored ? 2 : 1],
+                                 first + face.mIndices[mirrored ? 1 : 2]);
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
@@ -838,9 +842,10 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 
 std::shared_ptr<MeshGeometry> loadMesh(const std::string& path, const Vector3d& scale) {
   for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(scale[k]) || scale[k] <= 0.0) {
-      throw Error(path, {}, "the mesh scale is not positive and finite",
-                  "scale is three positive factors, e.g. 0.001 0.001 0.001 for millimetres");
+    if (!std::isfinite(scale[k]) || scale[k] == 0.0) {
+      throw Error(path, {}, "the mesh scale is zero or not finite",
+                  "scale is three non-zero factors, e.g. 0.001 0.001 0.001 for millimetres "
+                  "(a negative one mirrors the mesh)");
     }
   }
   std::error_code ec;

@@ -281,6 +281,15 @@ struct Loader {
     }
   }
 
+  /// A mesh scale factor: finite and not zero (negative ones mirror the mesh).
+  void checkNonZero(const std::string& element, const char* what, double value) const {
+    if (!std::isfinite(value) || value == 0.0) {
+      throw Error(source, element,
+                  std::string("the ") + what + " " + formatNumber(value) + " is zero or not finite",
+                  "mesh scales are non-zero factors (a negative one mirrors the mesh)");
+    }
+  }
+
   Isometry3d pose(const urdf::Pose& p, const std::string& element) const {
     const double values[] = {p.position.x, p.position.y, p.position.z, p.rotation.x,
                              p.rotation.y, p.rotation.z, p.rotation.w};
@@ -322,9 +331,9 @@ struct Loader {
       case urdf::Geometry::MESH: {
         const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
         const std::string where = element + " <mesh filename=\"" + mesh.filename + "\">";
-        checkPositive(where, "mesh scale x", mesh.scale.x);
-        checkPositive(where, "mesh scale y", mesh.scale.y);
-        checkPositive(where, "mesh scale z", mesh.scale.z);
+        checkNonZero(where, "mesh scale x", mesh.scale.x);
+        checkNonZero(where, "mesh scale y", mesh.scale.y);
+        checkNonZero(where, "mesh scale z", mesh.scale.z);
         ShapeDescription s;
         s.type = ShapeType::kMesh;
         s.mesh_uri = mesh.filename;

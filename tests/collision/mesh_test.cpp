@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <cmath>
 #include <string>
 
 #include "cyclik/collision/collision_world.hpp"
@@ -41,6 +42,28 @@ TEST(Mesh, ObjQuadsAreTriangulated) {
 TEST(Mesh, ScalePerAxis) {
   const auto mesh = loadMesh(kDataDir + "/cube.obj", Vector3d(0.2, 0.3, 0.25));
   expectBox(*mesh, Vector3d(-0.1, -0.15, -0.125), Vector3d(0.1, 0.15, 0.125));
+}
+
+/// The signed volume of a closed mesh: positive when its triangles wind outwards.
+double signedVolume(const MeshGeometry& mesh) {
+  double v = 0.0;
+  for (int t = 0; t < mesh.num_tris; ++t) {
+    const fcl::Triangle& tri = mesh.tri_indices[t];
+    v += mesh.vertices[tri[0]].dot(mesh.vertices[tri[1]].cross(mesh.vertices[tri[2]])) / 6.0;
+  }
+  return v;
+}
+
+// A negative scale mirrors the mesh (humanoids' left and right parts): the vertices mirrored,
+// the triangles still winding outwards, so that the mirrored mesh is the same solid.
+TEST(Mesh, ANegativeScaleMirrorsTheMeshAndKeepsItOutwards) {
+  const auto mesh = loadMesh(kDataDir + "/box_mm_zup.dae", Vector3d(1, 1, 1));
+  const auto mirrored = loadMesh(kDataDir + "/box_mm_zup.dae", Vector3d(1, 1, -1));
+  expectBox(*mirrored, Vector3d(-0.05, -0.1, -0.65), Vector3d(0.05, 0.1, -0.35));
+  EXPECT_GT(signedVolume(*mesh), 0.0);
+  EXPECT_NEAR(signedVolume(*mirrored), signedVolume(*mesh), 1e-12);
+  const auto twice = loadMesh(kDataDir + "/box_mm_zup.dae", Vector3d(-1, 1, -1));  // a rotation
+  EXPECT_NEAR(signedVolume(*twice), signedVolume(*mesh), 1e-12);
 }
 
 TEST(Mesh, ColladaUnitAndNodeTransformAreApplied) {
@@ -83,7 +106,7 @@ TEST(MeshErrors, MissingEmptyCorrupt) {
   EXPECT_THAT(meshError("lines_only.obj").what(), HasSubstr("cannot read the mesh"));
   EXPECT_THAT(meshError("packages").what(), HasSubstr("not a regular file"));
   EXPECT_THAT(meshError("cube.obj", Vector3d(1, 0, 1)).what(), HasSubstr("scale"));
-  EXPECT_THAT(meshError("cube.obj", Vector3d(1, 1, -2)).what(), HasSubstr("scale"));
+  EXPECT_THAT(meshError("cube.obj", Vector3d(1, 1, std::nan(""))).what(), HasSubstr("scale"));
 }
 
 TEST(MeshErrors, WorldObstaclesNameTheEntry) {

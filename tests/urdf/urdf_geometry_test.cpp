@@ -277,11 +277,11 @@ TEST(UrdfGeometryErrors, NonPositiveSizesAndScales) {
   EXPECT_THAT(fingerError("<sphere radius=\"-1\"/>").what(), HasSubstr("sphere radius -1"));
   EXPECT_THAT(fingerError("<cylinder radius=\"0.1\" length=\"0\"/>").what(),
               HasSubstr("cylinder length 0"));
-  for (const char* scale : {"0 1 1", "1 -1 1", "1 1 -0.001"}) {
+  for (const char* scale : {"0 1 1", "1 0 1", "1 1 0"}) {
     const Error e =
         fingerError("<mesh filename=\"cube.obj\" scale=\"" + std::string(scale) + "\"/>");
     EXPECT_THAT(e.what(), HasSubstr("mesh scale")) << scale;
-    EXPECT_THAT(e.what(), HasSubstr("not positive")) << scale;
+    EXPECT_THAT(e.what(), HasSubstr("is zero")) << scale;
     EXPECT_THAT(e.element(), HasSubstr("link 'finger_a'")) << scale;
   }
 }

@@ -30,8 +30,9 @@
 ///   allowed to touch it, e.g. the base on its table).
 /// - Geometries (as URDF): `box` {`size`: 3 full side lengths}, `cylinder` {`radius`,
 ///   `length`} along z, `sphere` {`radius`}, `mesh` {`uri`, optional `scale`: 3 numbers,
-///   default 1}; sizes, radii, lengths and scales positive. A mesh `uri` is resolved as in
-///   URDFs (resolveResourceUri()): relative to the scene file's directory, `file://`, or
+///   default 1}; sizes, radii and lengths positive, scales non-zero (negative: mirrored). A
+///   mesh `uri` is resolved as in URDFs (resolveResourceUri()): relative to the scene file's
+///   directory, `file://`, or
 ///   `package://` against SceneOptions::package_dirs, and must lie inside those directories.
 /// - Any other key, a missing one, a wrong type or a duplicate key is an error. Numbers must be
 ///   finite; strings (names among them) valid UTF-8; nesting at most 64 levels deep.

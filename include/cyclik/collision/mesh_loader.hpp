@@ -17,7 +17,8 @@ using MeshGeometry = fcl::BVHModel<fcl::OBBRSSd>;
 
 /// Loads a triangle mesh file (STL ASCII or binary, Collada DAE or Wavefront OBJ, told by the
 /// file's extension in any letter case and checked against its content) with every vertex
-/// multiplied per axis by `scale`, and builds its hierarchy (its local AABB computed too, so
+/// multiplied per axis by `scale` (a negative factor mirrors the mesh, as humanoids' left and
+/// right parts do in URDF: the triangles' winding is then reversed), and builds its hierarchy (its local AABB computed too, so
 /// CollisionObjects need not touch it again).
 ///
 /// Only these three formats are read, each by assimp 5.2's reader of that format alone, from
@@ -36,7 +37,7 @@ using MeshGeometry = fcl::BVHModel<fcl::OBBRSSd>;
 ///
 /// @throws cyclik::Error(path, ...) for a missing, empty, unreadable, truncated or corrupt file,
 /// another format (named, with what the file holds), a file without triangles, non-finite
-/// vertices, or a scale that is not positive and finite.
+/// vertices, or a scale factor that is zero or not finite.
 std::shared_ptr<MeshGeometry> loadMesh(const std::string& path,
                                        const Vector3d& scale = Vector3d::Ones());
 

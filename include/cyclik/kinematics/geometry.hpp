@@ -32,7 +32,7 @@ struct ShapeDescription {
   double length = 0.0;                ///< cylinder
   std::string mesh_uri;               ///< mesh: the URI as written (URDF filename, scene "uri")
   std::string mesh_path;              ///< mesh: the file it resolved to (absolute, canonical)
-  Vector3d scale = Vector3d::Ones();  ///< mesh: per-axis scale, every component positive
+  Vector3d scale = Vector3d::Ones();  ///< mesh: per-axis scale, non-zero (negative: mirrored)
 
   static ShapeDescription box(const Vector3d& size);
   static ShapeDescription cylinder(double radius, double length);

@@ -41,7 +41,7 @@ struct UrdfGeometryOptions {
 /// @throws cyclik::Error naming the file and the element (link, `<collision>` element, joint)
 /// for: what loadUrdfModel() rejects; a model whose frames are not links of this URDF; a
 /// geometry urdfdom cannot read (an unsupported `<capsule>`, a `<mesh>` without filename);
-/// non-finite or non-positive sizes, radii, lengths or mesh scales; a mesh URI that cannot be
+/// non-finite or non-positive sizes, radii or lengths, zero mesh scales; a mesh URI that cannot be
 /// resolved or resolves outside the allowed directories; an unknown joint or a value outside
 /// the limits in options.joint_values; an unknown link in options.excluded_links.
 RobotGeometry loadUrdfGeometry(const std::string& path, const KinematicModel& model,
