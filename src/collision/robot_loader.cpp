@@ -168,6 +168,7 @@ LoadedRobot loadRobot(const RobotDescription& d) {
       robot.moving_links.push_back(g.link);
     }
   }
+  robot.warnings.insert(robot.warnings.end(), geometry.warnings.begin(), geometry.warnings.end());
   if (!geometry.excluded_links.empty()) {
     std::string names;
     for (const std::string& l : geometry.excluded_links) names += (names.empty() ? "" : ", ") + l;

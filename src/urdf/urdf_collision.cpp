@@ -194,6 +194,7 @@ struct Loader {
   std::map<std::string, int> actuator_by_joint;
   std::map<std::string, int> frame_by_link;
   mutable std::map<std::string, double> held;  // joints off the chain at their values
+  mutable std::vector<std::string> warnings;     // what was held instead of followed
   std::set<std::string> above_tip_;              // the links from the tip up to the root
 
   std::string elementName(const std::string& link, int index) const {
@@ -404,9 +405,12 @@ struct Loader {
       }
       const urdf::JointConstSharedPtr leader = urdf.getJoint(joint.mimic->joint_name);
       if (!leader) {
-        throw Error(source, jointElement(joint.name),
-                    "mimics joint " + inQuotes(joint.mimic->joint_name) +
-                        ", which is not defined in the URDF");
+        // Off the chain, the joint is held at its own value instead, and the caller told: the
+        // chain does not need it.
+        warnings.push_back(source + ": " + jointElement(joint.name) + " mimics joint " +
+                           inQuotes(joint.mimic->joint_name) +
+                           ", which is not defined in the URDF: it is held at its own value");
+        return independentDrive(joint);
       }
       const double m = joint.mimic->multiplier;
       const double o = joint.mimic->offset;
@@ -416,6 +420,11 @@ struct Loader {
       const Drive d = drive(*leader, visiting);
       return Drive{d.actuator, m * d.multiplier, m * d.offset + o, m * d.value + o};
     }
+    return independentDrive(joint);
+  }
+
+  /// A joint that follows no other: at its value in joint_values, else 0 moved into its limits.
+  Drive independentDrive(const urdf::Joint& joint) const {
     Drive d;
     double lower = -std::numeric_limits<double>::infinity();
     double upper = std::numeric_limits<double>::infinity();
@@ -664,6 +673,7 @@ struct Loader {
     }
     checkJointValues(branch_joints);
     out.held_joints = held;
+    out.warnings = warnings;
     return out;
   }
 };

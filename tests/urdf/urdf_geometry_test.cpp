@@ -237,6 +237,27 @@ TEST(UrdfGeometry, LinksAboveTheBaseStandStill) {
   }
 }
 
+// A broken <mimic> on a joint the chain does not need (its leader is not in the URDF) does not
+// refuse the chain: that joint is held at its own value, and a warning says so.
+TEST(UrdfGeometry, ABrokenMimicOffTheChainIsHeldAndSaid) {
+  const std::string xml = robot(R"(
+  <link name="base"/><link name="tool"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
+  <link name="side"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="tool"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="k" type="revolute"><parent link="base"/><child link="side"/><axis xyz="0 0 1"/>
+    <limit lower="0.2" upper="1" effort="1" velocity="1"/><mimic joint="missing"/></joint>
+)");
+  UrdfChain chain;
+  chain.tip_link = "tool";
+  const KinematicModel model = loadUrdfModelFromString(xml, chain, kSource);
+  const RobotGeometry g = loadUrdfGeometryFromString(xml, model, {}, kSource, kDataDir);
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_THAT(g.warnings[0], HasSubstr("joint 'k'"));
+  EXPECT_THAT(g.warnings[0], HasSubstr("'missing'"));
+  EXPECT_EQ(g.held_joints.at("k"), 0.2);  // 0 moved into its limits
+}
+
 // ----------------------------------------------------------------------------------------------
 // Bad input names the link, the element and the file
 

@@ -107,6 +107,9 @@ struct RobotGeometry {
   /// The joints off the chain that move and follow no chain joint (neither fixed nor mimic),
   /// at the values they stand at (UrdfGeometryOptions::joint_values, or 0 moved into the limits).
   std::map<std::string, double> held_joints;
+  /// What was read otherwise than written, one sentence each (a joint off the chain whose
+  /// `<mimic>` names a joint the URDF lacks: held at its own value).
+  std::vector<std::string> warnings;
   /// Links with geometry left out on request (UrdfGeometryOptions::excluded_links): they are in
   /// `links` without elements.
   std::vector<std::string> excluded_links;
