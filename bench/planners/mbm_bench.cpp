@@ -324,6 +324,7 @@ int main(int argc, char** argv) {
                       ? checker.checkToJoints(o.path, request.start, request.goal, setup.space())
                       : checker.checkToPose(o.path, request.start, X_BG, setup.space());
               run.valid = run.invalid_reason.empty();
+              run.solved = run.valid;  // a path that fails the independent check is not solved
             }
             if (!run.valid) {
               ++invalid;

@@ -369,7 +369,8 @@ class PlanJob : public Job {
     for (const PlanGoalKind g : o.goals) f += std::string(" ") + goalKindName(g);
     f += "\nplanner " + o.planner + "\nsimplification " + o.simplification + " " +
          formatNumber(o.simplify_time) + "\ngoal_tolerance " + formatNumber(o.goal_tolerance) +
-         "\nseed " + std::to_string(o.seed) + "\nproblems_per_chunk " +
+         "\nseed " + std::to_string(o.seed) + "\nkeep_invalid_paths " +
+         std::to_string(o.keep_invalid_paths ? 1 : 0) + "\nproblems_per_chunk " +
          std::to_string(o.problems_per_chunk) + "\n";
     // Files by their contents, not their paths (the same data elsewhere is the same job).
     std::map<std::string, std::string> digests;
@@ -538,12 +539,14 @@ void PlanWorker::runProblem(std::int64_t index, std::vector<RunRecord>& out) {
       record.reproducible = r.exact && !simplified_by_time &&
                             (o.planner == "multigoal_rrtconnect" || o.planner == "rrtconnect");
       if (r.exact) {
-        record.path = r.path;
         record.run.path_states = static_cast<int>(r.path.size());
         record.note = kind == PlanGoalKind::kJoint
                           ? checker.checkToJoints(r.path, start, *goal_q, setup->space())
                           : checker.checkToPose(r.path, start, X_BG, setup->space());
         record.run.valid = record.note.empty();
+        // A path that fails the independent check is not solved, and is kept only on request.
+        record.run.solved = record.run.valid;
+        if (record.run.valid || o.keep_invalid_paths) record.path = r.path;
       } else {
         record.note = r.message;
       }

@@ -53,7 +53,10 @@ std::unique_ptr<batch::Job> planJobFromArgs(const std::vector<std::string>& args
       .option("--goal-tolerance", "T", "Cartesian goal tolerance per axis (m, rad)",
               &options.goal_tolerance)
       .option("--seed", "N", "the job's seed (each problem's seeds derive from it)", &options.seed)
-      .option("--chunk", "N", "problems per chunk", &options.problems_per_chunk);
+      .option("--chunk", "N", "problems per chunk", &options.problems_per_chunk)
+      .flag("--keep-invalid-paths",
+            "also write the paths that fail the independent check (never counted solved)",
+            &options.keep_invalid_paths);
   robotOptions(p, &robot.chain, &robot.package_dirs);
   batchRunOptions(p, run);
   if (!p.parse(args)) return nullptr;

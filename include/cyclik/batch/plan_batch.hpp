@@ -122,6 +122,8 @@ struct PlanJobOptions {
   double goal_tolerance = 1e-5;  ///< per axis of a Cartesian goal (m, rad)
   std::uint64_t seed = 1;        ///< the job's seed, from which every run's seeds derive
   int problems_per_chunk = 2;    ///< problems in one chunk (positive)
+  /// Write the paths that fail the independent check too (such a run is never `solved`).
+  bool keep_invalid_paths = false;
 };
 
 /// The job. Loads every robot (collision models; the sphere model for "tiered") when made, and
