@@ -30,22 +30,29 @@ std::vector<std::string> packageDirs(const RobotDescription& d) {
   return {dir.string(), dir.parent_path().string()};
 }
 
-/// The pose in B of a link of the geometry at q = 0, for links that do not move with q.
-Isometry3d fixedPlacement(const KinematicModel& kinematics, const LinkGeometry& g) {
-  const Frame& frame = kinematics.frames().at(static_cast<size_t>(g.frame));
-  Isometry3d X = frame.X_MF;
+/// The pose in its frame F of a link that does not move with q (branch joints at their values).
+Isometry3d inFrame(const LinkGeometry& g) {
+  Isometry3d X = Isometry3d::Identity();
   for (const BranchJoint& b : g.branch) X = X * b.X_PJ * motionTransform(b.motion, b.value);
   return X * g.X_ML;
 }
 
 /// True if the link stands still in W: rigidly attached to B (no actuator, no driven branch
-/// joint) in a model whose base does not move.
+/// joint) in a model whose base does not move, or to the common ancestor A of an anchored one.
 bool standsStill(const KinematicModel& kinematics, const RobotGeometry& geometry,
                  const LinkGeometry& g) {
-  if (geometry.anchor_frame >= 0) return false;
-  if (kinematics.frames().at(static_cast<size_t>(g.frame)).actuator >= 0) return false;
-  return std::none_of(g.branch.begin(), g.branch.end(),
-                      [](const BranchJoint& b) { return b.actuator >= 0; });
+  const bool driven = std::any_of(g.branch.begin(), g.branch.end(),
+                                  [](const BranchJoint& b) { return b.actuator >= 0; });
+  if (driven) return false;
+  if (geometry.anchor_frame >= 0) return g.frame == geometry.anchor_frame;
+  return kinematics.frames().at(static_cast<size_t>(g.frame)).actuator < 0;
+}
+
+/// X_WL of a link that stands still.
+Isometry3d standingPlacement(const KinematicModel& kinematics, const RobotGeometry& geometry,
+                             const LinkGeometry& g) {
+  if (geometry.anchor_frame >= 0) return geometry.X_WN * inFrame(g);
+  return geometry.X_WB * kinematics.frames().at(static_cast<size_t>(g.frame)).X_MF * inFrame(g);
 }
 
 AllowedCollisionMatrix allowedCollisions(const RobotDescription& d, const CollisionModel& model,
@@ -80,7 +87,10 @@ void checkGroupChain(const RobotDescription& d, const KinematicModel& kinematics
                      const std::vector<std::string>& variables) {
   std::vector<std::string> chain;
   for (int i = 0; i < kinematics.nq(); ++i) chain.push_back(kinematics.variable(i).name);
-  if (chain == variables) return;
+  std::vector<std::string> sorted_chain = chain, sorted_group = variables;
+  std::sort(sorted_chain.begin(), sorted_chain.end());
+  std::sort(sorted_group.begin(), sorted_group.end());
+  if (sorted_chain == sorted_group) return;  // in the chain's order
   std::string extra, missing;
   for (const std::string& v : chain) {
     if (std::find(variables.begin(), variables.end(), v) == variables.end()) {
@@ -133,17 +143,38 @@ LoadedRobot loadRobot(const RobotDescription& d) {
         throw std::invalid_argument("loadRobot: give a group or a chain (base, tip), not both");
       }
       const PlanningGroup group = resolvePlanningGroup(srdf, d.urdf, d.group);
-      if (!group.is_chain) {
-        std::string subgroups;
-        for (const std::string& g : group.subgroups) subgroups += (subgroups.empty() ? "" : ", ") + g;
-        throw Error(d.srdf, "group " + inQuotes(d.group),
-                    "the group's " + std::to_string(group.variables.size()) +
-                        " variables are not one chain",
-                    subgroups.empty() ? "plan a group that is one chain"
-                                      : "plan one of its subgroups (" + subgroups + ")");
+      if (group.is_chain) {
+        chain.base_link = group.base_link;
+        chain.tip_link = group.tip_link;
+      } else {
+        // Two chains (two arms): one chain from the first one's tip up to their common ancestor
+        // and down to the second one's tip, which moves the same variables (each joint on the
+        // way up traversed backwards: the same variable, the same motion).
+        std::vector<PlanningGroup> chains;
+        for (const std::string& g : group.subgroups) {
+          chains.push_back(resolvePlanningGroup(srdf, d.urdf, g));
+        }
+        const bool two_chains = chains.size() == 2 && chains[0].is_chain && chains[1].is_chain;
+        if (!two_chains) {
+          std::string subgroups;
+          for (const std::string& g : group.subgroups) {
+            subgroups += (subgroups.empty() ? "" : ", ") + g;
+          }
+          throw Error(d.srdf, "group " + inQuotes(d.group),
+                      "the group's " + std::to_string(group.variables.size()) +
+                          " variables are neither one chain nor two",
+                      subgroups.empty() ? "plan a group that is one chain"
+                                        : "plan one of its subgroups (" + subgroups + ")");
+        }
+        chain.base_link = chains[0].tip_link;
+        chain.tip_link = chains[1].tip_link;
+        robot.warnings.push_back("group " + inQuotes(d.group) + " (" + chains[0].name + " and " +
+                                 chains[1].name + ") is planned as one chain from " +
+                                 chain.base_link + " to " + chain.tip_link +
+                                 " through their common ancestor (joint goals; a Cartesian goal "
+                                 "is of " + chain.tip_link + " relative to " + chain.base_link +
+                                 ")");
       }
-      chain.base_link = group.base_link;
-      chain.tip_link = group.tip_link;
       robot.group = d.group;
       group_variables = group.variables;
     }
@@ -163,7 +194,7 @@ LoadedRobot loadRobot(const RobotDescription& d) {
   robot.held_values = geometry.held_joints;
   for (const LinkGeometry& g : geometry.links) {
     if (standsStill(kinematics, geometry, g)) {
-      robot.fixed_links[g.link] = loaded.X_WB() * fixedPlacement(kinematics, g);
+      robot.fixed_links[g.link] = standingPlacement(kinematics, geometry, g);
     } else {
       robot.moving_links.push_back(g.link);
     }

@@ -18,6 +18,7 @@
 #include "cyclik/collision/moveit_scene.hpp"
 #include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/kinematics.hpp"
+#include "cyclik/kinematics/random.hpp"
 #include "support.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -174,12 +175,42 @@ TEST(RobotLoader, StockSrdfGroupsPlanTheirChainInTheirWorld) {
   EXPECT_EQ(panda.model->kinematics().tipFrame(), "panda_link8");
 }
 
+// Baxter's both_arms (two chain subgroups) plans as the chain from one arm's tip through the
+// torso to the other's: its 14 variables, each arm's links where that arm's own chain puts them
+// at the same joint values, in the world frame.
+TEST(RobotLoader, AGroupOfTwoChainsPlansAsOneChainThroughTheirCommonAncestor) {
+  const LoadedRobot both = loadRobot(group("baxter", "both_arms"));
+  const LoadedRobot left = loadRobot(group("baxter", "left_arm"));
+  const LoadedRobot right = loadRobot(group("baxter", "right_arm"));
+  const KinematicModel& km = both.model->kinematics();
+  ASSERT_EQ(km.nq(), 14);
+  EXPECT_TRUE(both.model->anchored());
+  EXPECT_THAT(both.warnings[0], HasSubstr("planned as one chain"));
+  EXPECT_GT(both.fixed_links.count("torso"), 0u);
+  Rng rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const VectorXd q = randomConfiguration(km, rng);
+    for (const LoadedRobot* arm : {&left, &right}) {
+      const KinematicModel& ka = arm->model->kinematics();
+      VectorXd qa(ka.nq());
+      for (int i = 0; i < ka.nq(); ++i) qa[i] = q[km.variableIndex(ka.variable(i).name)];
+      KinematicData d_both(km), d_arm(ka);
+      forwardKinematics(km, d_both, q);
+      forwardKinematics(ka, d_arm, qa);
+      for (const CollisionLink& link : arm->model->links()) {
+        if (arm->fixed_links.count(link.name) > 0) continue;  // the arm's own moving links
+        const Isometry3d X_b = linkPlacement(*both.model, d_both, both.model->linkIndex(link.name));
+        const Isometry3d X_a = linkPlacement(*arm->model, d_arm, arm->model->linkIndex(link.name));
+        ASSERT_TRUE(X_b.isApprox(X_a, 1e-9)) << link.name;
+      }
+    }
+  }
+}
+
 TEST(RobotLoader, AGroupThatIsNotOneChainIsRefusedNamingItsSubgroups) {
-  const std::string message = messageOf([] { loadRobot(group("baxter", "both_arms")); });
-  EXPECT_THAT(message, HasSubstr("baxter.srdf"));
-  EXPECT_THAT(message, HasSubstr("both_arms"));
-  EXPECT_THAT(message, HasSubstr("not one chain"));
-  EXPECT_THAT(message, HasSubstr("left_arm"));
+  const std::string message = messageOf([] { loadRobot(group("fetch", "gripper")); });
+  EXPECT_THAT(message, HasSubstr("fetch.srdf"));
+  EXPECT_THAT(message, HasSubstr("gripper"));
   EXPECT_THAT(messageOf([] { loadRobot(group("fetch", "no_group")); }), HasSubstr("no_group"));
   RobotDescription both = group("fetch", "arm");
   both.base_link = "base_link";

@@ -28,8 +28,11 @@ struct RobotDescription {
   /// allowed-collision matrix). Empty: no SRDF (the matrix is sampled, or read from acm_file).
   std::string srdf;
   /// The SRDF planning group to plan: one chain (resolvePlanningGroup() in cyclik/urdf/srdf.hpp;
-  /// its tip is the tool of Cartesian goals), whose chain moves exactly the group's variables.
-  /// Empty: the chain of base_link and tip_link.
+  /// its tip is the tool of Cartesian goals), whose chain moves exactly the group's variables;
+  /// or a group of two chain subgroups (two arms, Baxter's both_arms), planned as the chain from
+  /// the first one's tip through their common ancestor to the second one's tip (an anchored
+  /// model: its variables in that chain's order; for joint goals). Empty: the chain of base_link
+  /// and tip_link.
   std::string group;
   /// The chain to plan when there is no group: its base and tip links (empty: the URDF root,
   /// and the only leaf below the base; as UrdfChain in cyclik/urdf/urdf_loader.hpp).
