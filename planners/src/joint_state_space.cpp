@@ -44,6 +44,16 @@ JointStateSpace::JointStateSpace(const KinematicModel& model)
     setDimensionName(static_cast<unsigned int>(i), v.name);
   }
   setBounds(bounds);
+  reach_ = model.length();
+  updateSegmentFraction();
+}
+
+void JointStateSpace::setReach(double metres) {
+  if (!(metres > 0.0) || !std::isfinite(metres)) {
+    throw std::invalid_argument("JointStateSpace::setReach: " + std::to_string(metres) +
+                                " m is not positive and finite");
+  }
+  reach_ = metres;
   updateSegmentFraction();
 }
 
@@ -59,7 +69,7 @@ void JointStateSpace::setMaxDisplacement(double metres) {
 void JointStateSpace::updateSegmentFraction() {
   // s_i = W for revolute (and custom) variables, 1 for prismatic ones; see the class comment.
   double s2 = 0.0;
-  const double W = model_.length();
+  const double W = reach_;
   for (int i = 0; i < model_.nq(); ++i) {
     const double s = model_.variable(i).type == VariableType::kPrismatic ? 1.0 : W;
     s2 += s * s;

@@ -239,6 +239,7 @@ void PlanningSetup::build(const Eigen::Ref<const VectorXd>& start) {
     checkConfiguration("the joint goal configuration", joint_goal_->q);
   }
   space_ = std::make_shared<JointStateSpace>(model_->kinematics());
+  space_->setReach(robotReach(*model_));
   space_->setMaxDisplacement(options_.max_displacement);
   if (options_.planner_rng_seed) {
     sampler_count_ = std::make_shared<unsigned long>(0);

@@ -1,6 +1,7 @@
 #include "cyclik/collision/collision_model.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/collision_geometry.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -306,6 +307,37 @@ Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinem
   checkKinematicData(model, kinematic_data);
   const Isometry3d X_BL = internal::linkInBase(model, kinematic_data, link);
   return model.baseIsWorld() ? X_BL : worldFromBase(model, kinematic_data) * X_BL;
+}
+
+/// W for the motion checks' resolution: the chain's length (from its first joint to its tip)
+/// plus the farthest any moving shape reaches from the frame it is carried by (its bounding
+/// sphere; the hand and fingers below an arm group's tip, a link's mesh beyond the next joint).
+/// A point of a shape on frame j lies at most (the joint-origin distances from joint i to j) +
+/// that reach from joint i, and the former sum is at most the chain's length.
+double robotReach(const CollisionModel& model) {
+  const KinematicModel& km = model.kinematics();
+  double beyond = 0.0;
+  for (size_t i = 0; i < model.shapes().size(); ++i) {
+    const RobotShape& shape = model.shapes()[i];
+    const CollisionLink& link = model.link(shape.link);
+    const fcl::CollisionGeometryd& g = *shape.geometry;
+    double r = g.aabb_radius;
+    if (link.driven_branch) {
+      // Through the branch joints: each joint origin no farther than its offset.
+      double d = km.frames().at(static_cast<size_t>(link.frame)).X_MF.translation().norm();
+      for (const BranchJoint& b : link.branch) {
+        d += b.X_PJ.translation().norm();
+        if (std::holds_alternative<PrismaticMotion>(b.motion)) d += 1.0;  // a finger's travel
+      }
+      d += link.X_ML.translation().norm() + (shape.X_LS * g.aabb_center).norm();
+      r += d;
+    } else {
+      if (model.actuatorOf(static_cast<int>(i)) < 0 && !model.anchored()) continue;  // still
+      r += (model.shapeInActuator(static_cast<int>(i)) * g.aabb_center).norm();
+    }
+    beyond = std::max(beyond, r);
+  }
+  return km.length() + beyond;
 }
 
 Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,

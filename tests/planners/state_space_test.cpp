@@ -7,9 +7,12 @@
 #include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
 
 #include <cmath>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "cyclik/collision/mesh_loader.hpp"
+#include "cyclik/collision/robot_loader.hpp"
 #include "cyclik/kinematics/random.hpp"
 #include "cyclik/planners/joint_state_space.hpp"
 #include "cyclik/planners/state_validity_checker.hpp"
@@ -88,6 +91,46 @@ TEST(JointStateSpace, SegmentLengthBoundsTheDisplacement) {
   }
   EXPECT_LE(worst, 0.01);
   EXPECT_GT(worst, 0.001);  // not absurdly fine either
+}
+
+// The robot's reach counts the geometry below the chain's tip: the MBM Panda's arm group ends at
+// panda_link8, its hand and fingers beyond. A step of the longest valid segment moves no point of
+// any shape's mesh (its vertices) more than the displacement bound.
+TEST(JointStateSpace, TheReachCoversTheGeometryBelowTheTip) {
+  RobotDescription d;
+  d.urdf = std::string(CYCLIK_ROBOTS_DIR) + "/mbm_panda/panda.urdf";
+  d.srdf = std::string(CYCLIK_ROBOTS_DIR) + "/mbm_panda/panda.srdf";
+  d.group = "panda_arm";
+  const LoadedRobot robot = loadRobot(d);
+  const CollisionModel& model = *robot.model;
+  const KinematicModel& km = model.kinematics();
+  EXPECT_EQ(km.tipFrame(), "panda_link8");
+  EXPECT_GT(robotReach(model), km.length() + 0.1);  // the hand and the fingers
+  auto space = std::make_shared<JointStateSpace>(km);
+  space->setReach(robotReach(model));
+  space->setMaxDisplacement(0.01);
+  space->setup();
+  const double segment = space->getLongestValidSegmentLength();
+  Rng rng(11);
+  KinematicData a(km), b(km);
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const VectorXd q = randomConfiguration(km, rng);
+    VectorXd dq(q.size());
+    for (int i = 0; i < dq.size(); ++i) dq[i] = uniformReal(rng, -1.0, 1.0);
+    const VectorXd q2 = q + dq.normalized() * segment;
+    forwardKinematics(km, a, q);
+    forwardKinematics(km, b, q2);
+    for (int s = 0; s < static_cast<int>(model.shapes().size()); ++s) {
+      const auto& mesh = static_cast<const MeshGeometry&>(*model.shapes()[s].geometry);
+      const Isometry3d X_a = shapePlacement(model, a, s), X_b = shapePlacement(model, b, s);
+      for (int v = 0; v < mesh.num_vertices; v += 7) {
+        worst = std::max(worst, (X_a * mesh.vertices[v] - X_b * mesh.vertices[v]).norm());
+      }
+    }
+  }
+  EXPECT_LE(worst, 0.01);
+  EXPECT_GT(worst, 0.001);
 }
 
 TEST(StateValidityChecker, AgreesWithTheReferenceCheck) {

@@ -150,6 +150,12 @@ Isometry3d worldFromBase(const CollisionModel& model, const KinematicData& kinem
 Isometry3d linkPlacement(const CollisionModel& model, const KinematicData& kinematic_data,
                          int link);
 
+/// W for a motion check's resolution (JointStateSpace::setReach()): the chain's length from its
+/// first joint to its tip plus the farthest any moving shape reaches from the frame that carries
+/// it (its bounding sphere), so that no point the variables move lies farther than W from any
+/// joint of the chain: the hand and fingers below an arm group's tip count too.
+double robotReach(const CollisionModel& model);
+
 /// X_WG of shape `shape` at the state of `kinematic_data` (the pose its FCL object gets).
 Isometry3d shapePlacement(const CollisionModel& model, const KinematicData& kinematic_data,
                           int shape);

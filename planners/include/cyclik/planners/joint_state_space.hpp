@@ -30,7 +30,9 @@ namespace cyclik::planners {
 /// pass through a thin obstacle. Instead the constructor sets the longest valid segment so that
 /// no point of the robot moves more than maxDisplacement() (default 0.01 m) between two checked
 /// states: a revolute step dq_i moves a point at most |dq_i| W (W = model.length(), an upper
-/// bound of the reach from the first joint), a prismatic one |dq_i|, so the displacement is at
+/// bound of the reach from the first joint, or the reach set with setReach(): the robot's
+/// geometry may reach beyond the chain's tip, e.g. a hand and fingers below an arm group's tip),
+/// a prismatic one |dq_i|, so the displacement is at
 /// most sum_i s_i |dq_i| <= |s| |dq| (Cauchy-Schwarz) with s_i = W or 1, and the segment length
 /// is maxDisplacement() / |s|. This is a bound, not an estimate: a step never moves the robot
 /// further, and obstacles thicker than maxDisplacement() are never jumped.
@@ -51,6 +53,11 @@ class JointStateSpace : public ompl::base::RealVectorStateSpace {
   /// @throws std::invalid_argument if not positive and finite.
   void setMaxDisplacement(double metres);
   double maxDisplacement() const { return max_displacement_; }
+  /// Sets W (m), the largest distance of a point the variables move from any joint of the
+  /// chain (see the class comment; default model().length()); it sets the longest valid
+  /// segment fraction. @throws std::invalid_argument if not positive and finite.
+  void setReach(double metres);
+  double reach() const { return reach_; }
 
   /// The values of a state of this space as a vector view (nq values).
   static Eigen::Map<const VectorXd> configuration(const ompl::base::State* state, int nq) {
@@ -82,6 +89,7 @@ class JointStateSpace : public ompl::base::RealVectorStateSpace {
   KinematicModel model_;
   std::vector<char> continuous_;
   double max_displacement_ = 0.01;
+  double reach_ = 0.0;  // W; set from the model in the constructor
 };
 
 /// The JointStateSpace under `space`: the space itself, or the one a WrapperStateSpace (e.g. a
