@@ -356,6 +356,14 @@ class PlanJob : public Job {
       const std::map<std::string, double> held =
           heldValuesOf(models_[static_cast<size_t>(plain)].robot, request.start_names,
                        request.start_positions, &ignored);
+      if (!ignored.empty()) {  // said once per set of names, not dropped silently
+        std::string names;
+        for (const std::string& n : ignored) names += (names.empty() ? "" : ", ") + n;
+        const std::string note = std::to_string(ignored.size()) +
+                                 " joints of the requests' start states do not move in " +
+                                 r.urdf + ", their values ignored: " + names;
+        if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+      }
       model_of_.push_back(held.empty() ? plain : modelFor(p.robot, group, held));
     }
   }

@@ -327,7 +327,18 @@ double robotReach(const CollisionModel& model) {
       double d = km.frames().at(static_cast<size_t>(link.frame)).X_MF.translation().norm();
       for (const BranchJoint& b : link.branch) {
         d += b.X_PJ.translation().norm();
-        if (std::holds_alternative<PrismaticMotion>(b.motion)) d += 1.0;  // a finger's travel
+        if (!std::holds_alternative<PrismaticMotion>(b.motion)) continue;
+        // Its travel: |m theta + o| with theta = m_a q + o_a over the leading variable's limits
+        // (prismatic variables are bounded), or the fixed value of a joint nothing drives.
+        if (b.actuator < 0) {
+          d += std::abs(b.value);
+          continue;
+        }
+        const Actuator& a = km.actuator(b.actuator);
+        const JointLimits& limits = km.variable(a.variable).limits;
+        const double q = std::max(std::abs(limits.lower), std::abs(limits.upper));
+        d += std::abs(b.multiplier) * (std::abs(a.multiplier) * q + std::abs(a.offset)) +
+             std::abs(b.offset);
       }
       d += link.X_ML.translation().norm() + (shape.X_LS * g.aabb_center).norm();
       r += d;

@@ -491,8 +491,7 @@ struct Loader {
     }
     const BranchJoint b = branchJoint(joint, X_PJ);
     if (b.actuator >= 0) {
-      const bool reversed = model.frames().size() > 1 &&
-                            above_tip_.count(model.baseFrame()) == 0;
+      const bool reversed = above_tip_.count(model.baseFrame()) == 0;
       throw Error(source, jointElement(joint.name),
                   std::string("the joint stands ") +
                       (reversed ? "above the chain's common ancestor" : "above the chain's base") +
@@ -515,7 +514,7 @@ struct Loader {
         problem = "the joint does not move (it stands at its origin)";
       } else if (branch_joints.count(entry.first) == 0) {
         problem = "the joint is not a joint of the robot's tree";
-      } else if (joint->mimic) {
+      } else if (joint->mimic && urdf.getJoint(joint->mimic->joint_name)) {
         problem = "the joint mimics " + inQuotes(joint->mimic->joint_name) + ": set that one";
       }
       if (!problem.empty()) {
